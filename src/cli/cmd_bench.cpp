@@ -1,0 +1,242 @@
+// pcmdm bench: one table, every figure from the same run (issue "Performance").
+//   1. the machine's limit: sgemm FLOP/s at the denoiser's own matrix shapes
+//   2. the denoiser's forward: tokens/s and achieved FLOP/s as a fraction of (1)
+//   3. the standard workload: 3 prompts x 3 s at 30 fps, compositional sampling, CFG 2
+//   4. the same workload run the way the reference implementation runs it (every window and every
+//      CFG branch its own forward call, the text encoder re-run at every call), and the ratio.
+#include <torch/torch.h>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <string>
+
+#include "cli/command.h"
+#include "cli/device.h"
+#include "cli/threads.h"
+#include "diffusion/gaussian_diffusion.h"
+#include "model/denoiser.h"
+#include "sampling/compositional_sampler.h"
+#include "sampling/guided_denoiser.h"
+#include "text/builtin_text_encoder.h"
+#include "util/error.h"
+
+namespace pcmdm::cli {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// Peak resident memory since the last reset (Linux: VmHWM, reset by writing 5 to clear_refs).
+void reset_peak_memory() { std::ofstream("/proc/self/clear_refs") << "5"; }
+double peak_memory_mib() {
+  std::ifstream in("/proc/self/status");
+  std::string key;
+  while (in >> key) {
+    if (key == "VmHWM:") {
+      double kib = 0;
+      in >> kib;
+      return kib / 1024.0;
+    }
+  }
+  return 0;
+}
+
+void synchronize(torch::Device device) {
+  if (device.is_cuda()) torch::cuda::synchronize();
+}
+
+// FLOPs of one denoiser forward over `batch` sequences of `tokens` tokens (multiply-add = 2).
+double denoiser_flops(const DenoiserConfig& c, int64_t batch, int64_t tokens) {
+  const double L = c.latent_dim, F = c.ff_dim, S = double(tokens);
+  const double per_layer = 2 * S * L * 3 * L + 2 * 2 * S * S * L + 2 * S * L * L + 2 * 2 * S * L * F;
+  return batch * (c.num_layers * per_layer + 2 * S * c.feature_dim * L * 2);
+}
+
+// (1): the GEMMs a forward runs, [B*S, L] x [L, N] for N in {3L, L, F} and [B*S, F] x [F, L].
+double sgemm_flops_per_second(const DenoiserConfig& c, int64_t rows, torch::Device device, double min_seconds) {
+  auto opts = torch::dtype(torch::kFloat32).device(device);
+  std::vector<std::pair<torch::Tensor, torch::Tensor>> shapes = {
+      {torch::randn({rows, c.latent_dim}, opts), torch::randn({c.latent_dim, 3 * c.latent_dim}, opts)},
+      {torch::randn({rows, c.latent_dim}, opts), torch::randn({c.latent_dim, c.latent_dim}, opts)},
+      {torch::randn({rows, c.latent_dim}, opts), torch::randn({c.latent_dim, c.ff_dim}, opts)},
+      {torch::randn({rows, c.ff_dim}, opts), torch::randn({c.ff_dim, c.latent_dim}, opts)}};
+  double flops = 0;
+  for (auto& [a, b] : shapes) flops += 2.0 * a.size(0) * a.size(1) * b.size(1);
+  for (auto& [a, b] : shapes) torch::mm(a, b);  // warm-up
+  synchronize(device);
+  int reps = 0;
+  auto t0 = Clock::now();
+  do {
+    for (auto& [a, b] : shapes) torch::mm(a, b);
+    synchronize(device);
+    ++reps;
+  } while (seconds_since(t0) < min_seconds);
+  return flops * reps / seconds_since(t0);
+}
+
+struct ForwardTiming {
+  double seconds_per_call, tokens_per_second, flops_per_second;
+};
+
+ForwardTiming time_forward(Denoiser& net, int64_t batch, int64_t frames, torch::Device device, double min_seconds) {
+  const auto& c = net->config();
+  auto x = torch::randn({batch, frames, c.feature_dim}, torch::device(device));
+  auto t = torch::full({batch}, 500, torch::dtype(torch::kLong).device(device));
+  auto text = torch::randn({batch, c.text_dim}, torch::device(device));
+  torch::Tensor past;
+  if (c.past_frames > 0) past = torch::randn({batch, c.past_frames, c.feature_dim}, torch::device(device));
+  net->forward(x, t, text, past);
+  synchronize(device);
+  int reps = 0;
+  auto t0 = Clock::now();
+  do {
+    net->forward(x, t, text, past);
+    synchronize(device);
+    ++reps;
+  } while (seconds_since(t0) < min_seconds);
+  const double per_call = seconds_since(t0) / reps;
+  const int64_t tokens = frames + (c.past_frames > 0 ? c.past_frames + 2 : 1);
+  return {per_call, batch * tokens / per_call, denoiser_flops(c, batch, tokens) / per_call};
+}
+
+// The reference implementation's loop: each window and each CFG branch is its own forward call,
+// and the text encoder runs inside every call (MDM encodes the prompt in forward()).
+class ReferenceStylePredictor : public X0Predictor {
+ public:
+  ReferenceStylePredictor(Denoiser net, BuiltinTextEncoder text, const GaussianDiffusion& d,
+                          std::vector<std::string> prompts, double scale)
+      : net_(std::move(net)), text_(std::move(text)), diffusion_(d), prompts_(std::move(prompts)), scale_(scale) {}
+
+  torch::Tensor predict_x0(const DenoiserInput& in, int64_t step) override {
+    std::vector<torch::Tensor> rows;
+    for (int64_t b = 0; b < in.x_t.size(0); ++b) {
+      auto row = [&](const torch::Tensor& t) { return t.defined() ? t.narrow(0, b, 1) : t; };
+      auto timesteps = torch::full({1}, diffusion_.model_timestep(step), torch::dtype(torch::kLong).device(in.x_t.device()));
+      auto text = text_->encode({prompts_.at(size_t(b) % prompts_.size())});
+      auto cond = net_->forward(row(in.x_t), timesteps, text, row(in.past), row(in.has_past), row(in.frame_mask));
+      auto uncond = net_->forward(row(in.x_t), timesteps, torch::zeros_like(text), row(in.past), row(in.has_past),
+                                  row(in.frame_mask));
+      network_calls_ += 2;
+      rows.push_back(uncond + scale_ * (cond - uncond));
+    }
+    return torch::cat(rows, 0);
+  }
+  int past_frames() const override { return net_->config().past_frames; }
+  int feature_dim() const override { return net_->config().feature_dim; }
+  int text_dim() const override { return net_->config().text_dim; }
+  torch::Device device() const override { return net_->parameters().front().device(); }
+
+ private:
+  Denoiser net_;
+  BuiltinTextEncoder text_;
+  const GaussianDiffusion& diffusion_;
+  std::vector<std::string> prompts_;
+  double scale_;
+};
+
+struct WorkloadResult {
+  double seconds, realtime_factor, peak_mib;
+  int64_t calls;
+};
+
+WorkloadResult run_workload(X0Predictor& model, int steps, bool sequential, torch::Device device,
+                            const std::vector<SegmentPlan>& plan) {
+  auto diffusion = GaussianDiffusion::cosine(1000, steps, device);
+  AncestralReverse reverse(diffusion);
+  SamplerOptions options;
+  options.sequential_windows = sequential;
+  CompositionalSampler sampler(options);
+  NoiseSource noise(0, device);
+  reset_peak_memory();
+  auto t0 = Clock::now();
+  auto canvas = sampler.sample(model, reverse, plan, noise);
+  synchronize(device);
+  const double s = seconds_since(t0);
+  return {s, canvas.size(0) / 30.0 / s, peak_memory_mib(), model.network_calls()};
+}
+
+struct BenchArgs {
+  bool quick = false;
+  std::string device = "cpu";
+};
+
+void run_bench(const BenchArgs& a) {
+  torch::InferenceMode inference;
+  const torch::Device device = parse_device(a.device);
+  configure_threads();
+  const double min_seconds = a.quick ? 0.5 : 2.0;
+  const std::vector<int> step_counts = a.quick ? std::vector<int>{10} : std::vector<int>{50, 1000};
+  const std::vector<std::string> prompts = {"walk forward", "wave right hand", "bow"};
+  WordTokenizer tokenizer = WordTokenizer::build(prompts);
+
+  std::printf("pcmdm bench (%s, %d threads%s)\n\n", device.str().c_str(), torch::get_num_threads(),
+              a.quick ? ", --quick" : "");
+  std::printf("| model | sgemm GFLOP/s (1) | forward ms, 6 x 97 tokens | tokens/s | GFLOP/s | of (1) |\n");
+  std::printf("|---|---|---|---|---|---|\n");
+  std::vector<std::pair<std::string, int>> models = {{"paper 256/8", 256}, {"authors 512/8", 512}};
+  std::map<std::string, DenoiserConfig> configs;
+  for (auto& [name, latent] : models) {
+    DenoiserConfig c;
+    c.latent_dim = latent;
+    c.num_layers = 8;
+    c.ff_dim = 1024;
+    c.num_heads = 4;
+    c.past_frames = 5;
+    c.text_dim = 256;
+    c.feature_dim = 129;  // Bandai: 21 joints
+    configs[name] = c;
+    torch::manual_seed(0);
+    Denoiser net(c);
+    net->to(device);
+    net->eval();
+    const double limit = sgemm_flops_per_second(c, 6 * 97, device, min_seconds);
+    const auto f = time_forward(net, 6, 90, device, min_seconds);
+    std::printf("| %s | %.1f | %.1f | %.0f | %.1f | %.0f%% |\n", name.c_str(), limit / 1e9, f.seconds_per_call * 1e3,
+                f.tokens_per_second, f.flops_per_second / 1e9, 100 * f.flops_per_second / limit);
+  }
+  std::printf("\nStandard workload: 3 prompts x 3 s (90 frames) at 30 fps, compositional, L_Tr 2, CFG 2.\n\n");
+  std::printf("| model | steps | batched s | real-time factor | peak MiB | calls | reference-loop s | calls | speed-up |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|\n");
+  for (auto& [name, latent] : models) {
+    const auto& c = configs[name];
+    torch::manual_seed(0);
+    Denoiser net(c);
+    net->to(device);
+    net->eval();
+    BuiltinTextEncoderConfig tc;
+    tc.dim = c.text_dim;
+    BuiltinTextEncoder text(tc, tokenizer);
+    text->to(device);
+    text->eval();
+    auto emb = text->encode(prompts);
+    std::vector<SegmentPlan> plan;
+    for (int i = 0; i < 3; ++i) plan.push_back({emb[i], 90});
+    for (int steps : step_counts) {
+      auto diffusion = GaussianDiffusion::cosine(1000, steps, device);
+      GuidedDenoiser batched(net, diffusion, 2.0);
+      auto fast = run_workload(batched, steps, false, device, plan);
+      ReferenceStylePredictor reference(net, text, diffusion, prompts, 2.0);
+      auto slow = run_workload(reference, steps, true, device, plan);
+      std::printf("| %s | %d | %.2f | %.2f | %.0f | %lld | %.2f | %lld | %.2fx |\n", name.c_str(), steps, fast.seconds,
+                  fast.realtime_factor, fast.peak_mib, (long long)fast.calls, slow.seconds, (long long)slow.calls,
+                  slow.seconds / fast.seconds);
+      std::fflush(stdout);
+    }
+  }
+}
+
+void setup(CLI::App& app) {
+  auto a = std::make_shared<BenchArgs>();
+  auto* sub = app.add_subcommand("bench", "Measure sampling speed against the machine's limit and the reference loop");
+  sub->add_flag("--quick", a->quick, "A short run (about a minute): 10 steps, short timings");
+  sub->add_option("--device", a->device, "cpu or cuda")->capture_default_str();
+  sub->callback([a] { run_bench(*a); });
+}
+
+}  // namespace
+
+PCMDM_REGISTER_COMMAND(setup, 90);
+
+}  // namespace pcmdm::cli

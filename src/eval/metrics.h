@@ -1,0 +1,91 @@
+#pragma once
+// The metrics of the paper's Tables 1-2 (Sec. 5.2) and FlowMDM's transition smoothness measures,
+// on evaluator embeddings (torch tensors, computed in float64) and on joint positions (plain C++).
+// Definitions and where they come from: docs/EVALUATION.md.
+#include <torch/torch.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace pcmdm {
+
+// ---- Embedding metrics (rows of [N, E] tensors; any float dtype, any device) ----
+
+// FID = |mu1 - mu2|^2 + tr(S1 + S2 - 2 (S1 S2)^{1/2}), means and (unbiased) covariances of the rows.
+double frechet_distance(const torch::Tensor& a, const torch::Tensor& b);
+// The same from the statistics; tr (S1 S2)^{1/2} = tr (S1^{1/2} S2 S1^{1/2})^{1/2}, both by a
+// symmetric eigendecomposition (S1^{1/2} S2 S1^{1/2} is symmetric positive semi-definite).
+double frechet_distance(const torch::Tensor& mu1, const torch::Tensor& cov1, const torch::Tensor& mu2,
+                        const torch::Tensor& cov2);
+
+// R-precision top-1..top_k: row i of `motion` against its own text (row i of `text`) and the
+// other texts of its pool; pools are consecutive runs of `pool_size` rows (a remainder shorter than
+// pool_size is left out, unless there are fewer rows than pool_size: then one pool of all).
+// Ranked by Euclidean distance. `text_keys`, when given, names each text: rows with the same key
+// count as ONE candidate (identical prompts in a pool are not "mismatched").
+std::vector<double> r_precision(const torch::Tensor& motion, const torch::Tensor& text, int pool_size = 32,
+                                int top_k = 3, const std::vector<std::string>& text_keys = {});
+
+// MultimodalDist: mean Euclidean distance between row i of `motion` and row i of `text`.
+double multimodal_distance(const torch::Tensor& motion, const torch::Tensor& text);
+
+// Diversity: mean distance of `pairs` random pairs (two draws without replacement, as in the T2M
+// evaluation code; pairs is capped at N), seeded.
+double diversity(const torch::Tensor& embeddings, int pairs = 300, uint64_t seed = 0);
+
+// Mean and the half-width of the 95% interval over repetitions: 1.96 * std / sqrt(n), std with
+// 1/n (np.std, as the T2M/FlowMDM evaluation scripts).
+struct MeanInterval {
+  double mean = 0, interval = 0;
+  int count = 0;
+};
+MeanInterval mean_interval(const std::vector<double>& values);
+
+// ---- Joint-position metrics ----
+
+// Joint positions [n_frames, n_joints, 3], Y up, metres.
+struct JointTrack {
+  int n_frames = 0, n_joints = 0;
+  std::vector<double> xyz;
+  const double* at(int t, int j) const { return xyz.data() + (size_t(t) * n_joints + j) * 3; }
+  double* at(int t, int j) { return xyz.data() + (size_t(t) * n_joints + j) * 3; }
+  static JointTrack from_float(const std::vector<float>& values, int n_frames, int n_joints);
+};
+
+// Mean over joints of |p_j(a) - p_j(b)|.
+double pose_distance(const JointTrack& track, int frame_a, int frame_b);
+
+// Transition Distance (TEACH): for each boundary, the pose distance between the last frame of
+// segment i and the first frame of segment i+1 (first_frames[i+1] - 1 and first_frames[i+1]),
+// one value per boundary.
+std::vector<double> transition_distances(const JointTrack& track, const std::vector<int>& first_frames);
+
+// The same after alignment: segment i+1 (to the end of the track) is rotated about the vertical
+// through its first root position by heading(last of i) - heading(first of i+1) and translated on
+// the ground plane so its first root position lands on segment i's last. `heading` holds one yaw
+// angle (radians, about +Y) per frame; the root is joint 0.
+std::vector<double> aligned_transition_distances(const JointTrack& track, const std::vector<int>& first_frames,
+                                                 const std::vector<double>& heading);
+
+// Jerk per frame (FlowMDM): the third finite difference of the positions (per frame^3, not per
+// second), its L1 norm over x, y, z, maximum over joints. frames [first, first + count) give
+// count - 3 values; value k is the jerk of frames first + k .. first + k + 3.
+std::vector<double> jerk_curve(const JointTrack& track, int first, int count);
+
+// The ground truth's mean jerk: the mean of jerk_curve over every frame of every track.
+double mean_jerk(const std::vector<JointTrack>& tracks);
+
+// Peak Jerk and Area Under the Jerk curve around transitions (FlowMDM): the jerk curves of windows
+// centred on the transitions are averaged frame by frame; PJ = the maximum of the mean curve,
+// AUJ = sum over its frames of |mean curve - gt_mean_jerk|. All curves must have the same length.
+struct TransitionJerk {
+  double peak_jerk = 0, area_under_jerk = 0;
+  std::vector<double> mean_curve;
+};
+TransitionJerk transition_jerk(const std::vector<std::vector<double>>& curves, double gt_mean_jerk);
+
+// The window of `window` frames around a boundary: [boundary - window/2, boundary + window - window/2).
+inline int jerk_window_start(int boundary, int window) { return boundary - window / 2; }
+
+}  // namespace pcmdm

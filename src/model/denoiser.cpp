@@ -1,0 +1,124 @@
+// The PCMDM / MDM denoiser (paper Sec. 4.3, Fig. 2): a post-LN transformer encoder over
+//   slot 0: z_t = MLP(sin(t)) + W_text c         (MDM's TimestepEmbedder + text projection)
+//   slots 1..h: W_past X^h_i, slot h+1: separator (the Past Encoder; absent when h = 0)
+//   slots h+2..: W_in x_t^j                      (frames, always from slot h+2)
+// with a sinusoidal position added per slot, returning x0_hat = W_out(encoder(...)) per frame.
+#include <cmath>
+
+#include "model/denoiser.h"
+#include "util/error.h"
+
+namespace pcmdm {
+
+namespace {
+
+// MDM's PositionalEncoding table for arbitrary positions p [N]: pe[2i] = sin(p w_i),
+// pe[2i+1] = cos(p w_i), w_i = 10000^(-2i/d), in float32 as the authors compute it.
+torch::Tensor sinusoidal(const torch::Tensor& positions, int64_t dim) {
+  const torch::Tensor w = torch::exp(torch::arange(0, dim, 2, positions.options()) *
+                                     (-std::log(10000.0) / double(dim)));
+  const torch::Tensor angles = positions.unsqueeze(1) * w.unsqueeze(0);     // [N, d/2]
+  return torch::stack({torch::sin(angles), torch::cos(angles)}, 2).view({-1, dim});  // interleaved
+}
+
+std::string shape_of(const torch::Tensor& t) {
+  std::string s = "[";
+  for (int64_t i = 0; i < t.dim(); ++i) s += (i ? ", " : "") + std::to_string(t.size(i));
+  return s + "]";
+}
+
+}  // namespace
+
+DenoiserImpl::DenoiserImpl(const DenoiserConfig& config) : config_(config) {
+  config_.validate();
+  namespace nn = torch::nn;
+  const int64_t d = config_.latent_dim;
+  time_mlp_ = register_module("time_mlp", nn::Sequential(nn::Linear(d, d), nn::SiLU(), nn::Linear(d, d)));
+  text_proj_ = register_module("text_proj", nn::Linear(config_.text_dim, d));
+  if (config_.past_frames > 0) {
+    past_proj_ = register_module("past_proj", nn::Linear(config_.feature_dim, d));
+    separator_ = register_parameter("separator", torch::randn({d}));
+  }
+  input_proj_ = register_module("input_proj", nn::Linear(config_.feature_dim, d));
+  positions_ = register_buffer(
+      "positions", sinusoidal(torch::arange(config_.num_slots(), torch::kFloat32), d));
+  dropout_ = register_module("dropout", nn::Dropout(config_.dropout));
+  // Post-LN (MDM's and the authors' layer; LibTorch's C++ layer has no norm_first option).
+  const nn::TransformerEncoderLayer layer(nn::TransformerEncoderLayerOptions(d, config_.num_heads)
+                                              .dim_feedforward(config_.ff_dim)
+                                              .dropout(config_.dropout)
+                                              .activation(torch::kGELU));
+  encoder_ = register_module("encoder",
+                             nn::TransformerEncoder(nn::TransformerEncoderOptions(layer, config_.num_layers)));
+  output_proj_ = register_module("output_proj", nn::Linear(d, config_.feature_dim));
+}
+
+// z_t = embed(t) + proj(text): MDM's TimestepEmbedder (sinusoid -> Linear, SiLU, Linear).
+torch::Tensor DenoiserImpl::condition_token(const torch::Tensor& timesteps, const torch::Tensor& text_emb) {
+  const torch::Tensor t = timesteps.to(positions_.options());
+  return time_mlp_->forward(sinusoidal(t, config_.latent_dim)) + text_proj_->forward(text_emb);
+}
+
+torch::Tensor DenoiserImpl::forward(const torch::Tensor& x_t, const torch::Tensor& timesteps,
+                                    const torch::Tensor& text_emb, const torch::Tensor& past,
+                                    const torch::Tensor& has_past, const torch::Tensor& frame_mask) {
+  check_inputs(x_t, timesteps, text_emb, past, has_past, frame_mask);
+  const int64_t batch = x_t.size(0), frames = x_t.size(1), h = config_.past_frames;
+  const auto bool_opts = torch::TensorOptions().dtype(torch::kBool).device(x_t.device());
+  const torch::Tensor real = frame_mask.defined() ? frame_mask.to(torch::kBool)
+                                                  : torch::ones({batch, frames}, bool_opts);
+  // Padding frames are zeroed so that nothing there (not even NaN) reaches a real token.
+  const torch::Tensor x = x_t.masked_fill(real.logical_not().unsqueeze(-1), 0.0);
+  const int64_t first_frame_slot = h > 0 ? h + 2 : 1;
+
+  std::vector<torch::Tensor> tokens = {condition_token(timesteps, text_emb).unsqueeze(1)};
+  std::vector<torch::Tensor> ignore = {torch::zeros({batch, 1}, bool_opts)};
+  std::vector<torch::Tensor> slots = {positions_.slice(0, 0, 1)};
+  if (h > 0 && past.defined()) {  // rows without a past keep the slots, masked out
+    const torch::Tensor with_past = has_past.defined() ? has_past.to(torch::kBool)
+                                                       : torch::ones({batch}, bool_opts);
+    const torch::Tensor past_clean = past.masked_fill(with_past.logical_not().view({batch, 1, 1}), 0.0);
+    tokens.push_back(past_proj_->forward(past_clean));                        // Past Encoder
+    tokens.push_back(separator_.view({1, 1, -1}).expand({batch, 1, -1}));
+    ignore.push_back(with_past.logical_not().view({batch, 1}).expand({batch, h + 1}));
+    slots.push_back(positions_.slice(0, 1, h + 2));
+  }
+  tokens.push_back(input_proj_->forward(x));
+  ignore.push_back(real.logical_not());
+  slots.push_back(positions_.slice(0, first_frame_slot, first_frame_slot + frames));
+
+  const torch::Tensor seq = dropout_->forward(torch::cat(tokens, 1) + torch::cat(slots, 0).unsqueeze(0));
+  const torch::Tensor out = encoder_->forward(seq.transpose(0, 1), {}, torch::cat(ignore, 1));  // [S, B, d]
+  return output_proj_->forward(out.slice(0, out.size(0) - frames).transpose(0, 1));
+}
+
+void DenoiserImpl::check_inputs(const torch::Tensor& x_t, const torch::Tensor& timesteps,
+                                const torch::Tensor& text_emb, const torch::Tensor& past,
+                                const torch::Tensor& has_past, const torch::Tensor& frame_mask) const {
+  const std::string where = "denoiser";
+  check_input(x_t.defined() && x_t.dim() == 3 && x_t.size(2) == config_.feature_dim, where,
+              "x_t must be [B, T, " + std::to_string(config_.feature_dim) + "], got " + shape_of(x_t));
+  const int64_t batch = x_t.size(0), frames = x_t.size(1);
+  check_input(frames >= 1 && frames <= config_.max_frames, where,
+              std::to_string(frames) + " frames is outside what the model covers (1.." +
+                  std::to_string(config_.max_frames) + ")");
+  check_input(timesteps.defined() && timesteps.dim() == 1 && timesteps.size(0) == batch, where,
+              "timesteps must be [" + std::to_string(batch) + "], got " + shape_of(timesteps));
+  check_input(text_emb.defined() && text_emb.dim() == 2 && text_emb.size(0) == batch &&
+                  text_emb.size(1) == config_.text_dim,
+              where, "text_emb must be [B, " + std::to_string(config_.text_dim) + "], got " +
+                         shape_of(text_emb));
+  if (config_.past_frames > 0 && past.defined())
+    check_input(past.dim() == 3 && past.size(0) == batch && past.size(1) == config_.past_frames &&
+                    past.size(2) == config_.feature_dim,
+                where, "past must be [B, " + std::to_string(config_.past_frames) + ", " +
+                           std::to_string(config_.feature_dim) + "], got " + shape_of(past));
+  if (has_past.defined())
+    check_input(has_past.dim() == 1 && has_past.size(0) == batch, where,
+                "has_past must be [B], got " + shape_of(has_past));
+  if (frame_mask.defined())
+    check_input(frame_mask.dim() == 2 && frame_mask.size(0) == batch && frame_mask.size(1) == frames,
+                where, "frame_mask must be [B, T], got " + shape_of(frame_mask));
+}
+
+}  // namespace pcmdm

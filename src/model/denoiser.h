@@ -1,0 +1,71 @@
+#pragma once
+// The denoiser Y_theta(x_t, t, P, X^h) of PCMDM (paper Fig. 2): a transformer encoder over
+//   [z_t = embed(t) + proj(text)] [h past tokens] [separator] [x_t frames ...]
+// predicting the clean motion x0. MDM is the same network with past_frames = 0.
+// Positions are fixed per slot (frames always start at position h + 2), and rows without a past
+// mask the past and separator tokens, so a batch can mix rows with and without a past and give
+// exactly what each row would give alone.
+#include <torch/torch.h>
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+namespace pcmdm {
+
+struct DenoiserConfig {
+  int feature_dim = 135;
+  int latent_dim = 256;
+  int num_heads = 4;
+  int ff_dim = 1024;
+  int num_layers = 8;
+  double dropout = 0.1;
+  int past_frames = 5;  // h; 0 makes plain MDM
+  int text_dim = 512;
+  int max_frames = 300;  // longest x_t the positional table covers
+
+  nlohmann::json to_json() const;
+  // Throws BadInput on bad values and unknown keys (keys starting with '_' are comments);
+  // missing keys keep their defaults. `where` names the input in messages (e.g. a file path).
+  static DenoiserConfig from_json(const nlohmann::json& j,
+                                  const std::string& where = "denoiser config");
+  static DenoiserConfig from_file(const std::string& path);  // a JSON file, as from_json
+  void validate(const std::string& where = "denoiser config") const;  // BadInput on nonsense
+  int num_slots() const { return 1 + (past_frames > 0 ? past_frames + 1 : 0) + max_frames; }
+};
+
+class DenoiserImpl : public torch::nn::Module {
+ public:
+  explicit DenoiserImpl(const DenoiserConfig& config);
+
+  // x_t [B, T, D]; timesteps [B] int64; text_emb [B, text_dim] (zeros = unconditional);
+  // past [B, h, D] or undefined; has_past [B] bool or undefined (all true when past is given);
+  // frame_mask [B, T] bool, true = real frame, or undefined (all real). Returns x0_hat [B, T, D]
+  // (values at padding frames are meaningless). With past_frames = 0 (MDM) past is ignored.
+  // A row's output does not depend on padding frames, on its past when has_past is false, nor on
+  // the other rows of the batch. Throws BadInput for shapes that do not fit the config (e.g. T
+  // beyond max_frames).
+  torch::Tensor forward(const torch::Tensor& x_t, const torch::Tensor& timesteps,
+                        const torch::Tensor& text_emb, const torch::Tensor& past = {},
+                        const torch::Tensor& has_past = {}, const torch::Tensor& frame_mask = {});
+
+  const DenoiserConfig& config() const { return config_; }
+
+ private:
+  DenoiserConfig config_;
+  // submodules are registered in the .cpp
+  torch::nn::Linear input_proj_{nullptr}, output_proj_{nullptr}, text_proj_{nullptr};
+  torch::nn::Linear past_proj_{nullptr};
+  torch::nn::Sequential time_mlp_{nullptr};
+  torch::Tensor separator_, positions_;
+  torch::nn::Dropout dropout_{nullptr};
+  torch::nn::TransformerEncoder encoder_{nullptr};
+
+  torch::Tensor condition_token(const torch::Tensor& timesteps, const torch::Tensor& text_emb);
+  void check_inputs(const torch::Tensor& x_t, const torch::Tensor& timesteps,
+                    const torch::Tensor& text_emb, const torch::Tensor& past,
+                    const torch::Tensor& has_past, const torch::Tensor& frame_mask) const;
+};
+TORCH_MODULE(Denoiser);
+
+}  // namespace pcmdm

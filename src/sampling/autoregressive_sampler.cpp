@@ -1,0 +1,22 @@
+#include "sampling/autoregressive_sampler.h"
+
+#include "sampling/independent_sampler.h"
+
+namespace pcmdm {
+
+torch::Tensor AutoregressiveSampler::sample(X0Predictor& model, const ReverseProcess& reverse,
+                                            const std::vector<SegmentPlan>& segments,
+                                            NoiseSource& noise) {
+  start_progress(reverse.num_steps() * int(segments.size()));
+  std::vector<torch::Tensor> generated;
+  for (const auto& segment : segments) {
+    torch::Tensor past;  // X^h: the last h frames of the previous segment
+    if (!generated.empty() && model.past_frames() > 0) past = last_frames(generated.back(), model.past_frames());
+    auto x_T = noise.randn({1, segment.n_frames, model.feature_dim()});
+    auto input = segment_input(model, x_T, segment.text_emb, past);
+    generated.push_back(denoise(model, reverse, input, noise, nullptr, [&] { step_done(); })[0]);
+  }
+  return torch::cat(generated, 0);
+}
+
+}  // namespace pcmdm

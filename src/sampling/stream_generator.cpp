@@ -1,0 +1,158 @@
+#include "sampling/stream_generator.h"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "io/bvh.h"
+#include "io/npy.h"
+#include "util/atomic_file.h"
+#include "util/error.h"
+
+namespace pcmdm {
+
+Prompt parse_prompt_argument(const std::string& arg) {
+  const auto colon = arg.rfind(':');
+  check_input(colon != std::string::npos, "--prompt '" + arg + "'",
+              "expected \"text:seconds\", e.g. \"walk forward:3\"");
+  Prompt p;
+  p.text = arg.substr(0, colon);
+  const std::string secs = arg.substr(colon + 1);
+  try {
+    size_t used = 0;
+    p.seconds = std::stod(secs, &used);
+    check_input(used == secs.size(), "--prompt '" + arg + "'", "seconds '" + secs + "' is not a number");
+  } catch (const std::logic_error&) {
+    fail_input("--prompt '" + arg + "'", "seconds '" + secs + "' is not a number");
+  }
+  check_input(std::isfinite(p.seconds) && p.seconds > 0, "--prompt '" + arg + "'",
+              "seconds must be a positive number");
+  return p;
+}
+
+std::vector<Prompt> parse_prompts_json(const std::string& json_text, const std::string& where) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(json_text);
+  } catch (const nlohmann::json::parse_error& e) {
+    fail_input(where, std::string("not valid JSON: ") + e.what());
+  }
+  check_input(j.is_array(), where, "expected a JSON array of {\"text\", \"seconds\"} objects");
+  check_input(j.size() <= 1000, where, "more than 1000 prompts");
+  std::vector<Prompt> prompts;
+  for (size_t i = 0; i < j.size(); ++i) {
+    const std::string at = where + ": prompt " + std::to_string(i + 1);
+    const auto& e = j[i];
+    check_input(e.is_object() && e.contains("text") && e["text"].is_string(), at, "needs a string \"text\"");
+    check_input(e.contains("seconds") && e["seconds"].is_number(), at, "needs a number \"seconds\"");
+    Prompt p{e["text"].get<std::string>(), e["seconds"].get<double>()};
+    check_input(std::isfinite(p.seconds) && p.seconds > 0, at, "seconds must be a positive number");
+    prompts.push_back(p);
+  }
+  return prompts;
+}
+
+int frames_for(const MotionModel& model, const Prompt& prompt, int index) {
+  const std::string where = "prompt " + std::to_string(index + 1) + " '" + prompt.text + "'";
+  check_input(prompt.text.find_first_not_of(" \t\r\n") != std::string::npos, where, "empty prompt");
+  check_input(prompt.text.size() <= 500, where, "prompt longer than 500 characters");
+  const int n = int(std::lround(prompt.seconds * model.fps));
+  char range[128];
+  std::snprintf(range, sizeof range, "%.2f s is outside what the model was trained for (%.2f to %.2f s)",
+                prompt.seconds, model.min_frames / model.fps, model.max_frames / model.fps);
+  check_input(n >= model.min_frames && n <= model.max_frames, where, range);
+  return n;
+}
+
+void convert_to_y_up(Skeleton& skeleton, Motion& motion) {
+  if (skeleton.up_axis == 1) return;
+  // Z-up -> Y-up is a rotation r of the whole world by -90 degrees about X, (x, y, z) -> (x, z, -y).
+  // Rotating the root (its global orientation and position) rotates every joint with it; the rest
+  // offsets stay as they are (the SMPL rest pose is already Y-up in its model frame).
+  const Mat3 r = axis_rotation(0, -M_PI / 2);
+  for (int t = 0; t < motion.n_frames; ++t) motion.rotation(t, 0) = matmul(r, motion.rotation(t, 0));
+  for (auto& p : motion.root_positions) p = pcmdm::apply(r, p);
+  skeleton.up_axis = 1;
+}
+
+static Motion motion_from_canvas(const MotionModel& model, const Features& f) {
+  return features_to_motion(model.skeleton, f, model.fps);
+}
+
+GeneratedMotion generate_stream(MotionModel& model, const std::vector<Prompt>& prompts,
+                                const GenerationOptions& options) {
+  torch::InferenceMode inference;
+  check_input(!prompts.empty(), "prompts", "at least one prompt is needed");
+  check_input(options.steps >= 1 && options.steps <= 1000, "--steps", "must be between 1 and 1000");
+  check_input(std::isfinite(options.guidance_scale) && options.guidance_scale >= 0 &&
+                  options.guidance_scale <= 20,
+              "--guidance", "must be between 0 and 20");
+  GeneratedMotion g;
+  g.prompts = prompts;
+  g.fps = model.fps;
+  std::vector<std::string> texts;
+  for (size_t i = 0; i < prompts.size(); ++i) {
+    g.n_frames.push_back(frames_for(model, prompts[i], int(i)));
+    texts.push_back(prompts[i].text);
+  }
+  torch::Tensor text_emb = model.text_encoder->encode(texts);  // once per prompt
+  std::vector<SegmentPlan> plan;
+  for (size_t i = 0; i < prompts.size(); ++i) plan.push_back({text_emb[int64_t(i)], g.n_frames[i]});
+  check_plan(options.sampler, plan, options.sampler_options, model.config.max_frames);
+  g.first_frames = first_frames(plan);
+
+  const torch::Device device = model.device();
+  auto diffusion = GaussianDiffusion::cosine(1000, options.steps, device, options.ddim);
+  std::unique_ptr<ReverseProcess> reverse;
+  if (options.ddim) {
+    reverse = std::make_unique<DdimReverse>(diffusion, 0.0);
+  } else {
+    reverse = std::make_unique<AncestralReverse>(diffusion);
+  }
+  GuidedDenoiser denoiser(model.denoiser, diffusion, options.guidance_scale);
+  NoiseSource noise(options.seed, device);
+  auto sampler = make_sampler(options.sampler, options.sampler_options);
+  torch::Tensor canvas = sampler->sample(denoiser, *reverse, plan, noise);
+  g.network_calls = denoiser.network_calls();
+
+  torch::Tensor features = model.unnormalize(canvas).to(torch::kCPU, torch::kFloat64).contiguous();
+  g.features.n_frames = int(features.size(0));
+  g.features.dim = int(features.size(1));
+  g.features.values.assign(features.data_ptr<double>(), features.data_ptr<double>() + features.numel());
+  g.skeleton = model.skeleton;
+  g.motion = motion_from_canvas(model, g.features);
+  convert_to_y_up(g.skeleton, g.motion);
+  const auto positions = forward_kinematics(g.skeleton, g.motion);
+  g.joints.reserve(positions.size() * 3);
+  for (const auto& p : positions)
+    for (double c : p) g.joints.push_back(float(c * g.skeleton.metres_per_unit));
+  return g;
+}
+
+void write_generation(const std::string& out_dir, const GeneratedMotion& g, const GenerationOptions& o) {
+  make_directories(out_dir);
+  const int64_t T = g.motion.n_frames, J = g.motion.n_joints;
+  write_npy(out_dir + "/joints.npy", NpyArray::from_float(g.joints, {T, J, 3}));
+  std::vector<float> f(g.features.values.begin(), g.features.values.end());
+  write_npy(out_dir + "/features.npy", NpyArray::from_float(f, {T, g.features.dim}));
+  write_bvh(out_dir + "/motion.bvh", g.skeleton, g.motion);
+  nlohmann::json j;
+  j["fps"] = g.fps;
+  j["sampler"] = o.sampler;
+  j["steps"] = o.steps;
+  j["ddim"] = o.ddim;
+  j["guidance"] = o.guidance_scale;
+  j["seed"] = o.seed;
+  j["transition_frames"] = o.sampler_options.transition_frames;
+  j["inpaint_frames"] = o.sampler_options.inpaint_frames;
+  j["parents"] = g.skeleton.parents;
+  j["joint_names"] = g.skeleton.names;
+  j["segments"] = nlohmann::json::array();
+  for (size_t i = 0; i < g.prompts.size(); ++i)
+    j["segments"].push_back({{"text", g.prompts[i].text},
+                             {"seconds", g.prompts[i].seconds},
+                             {"first_frame", g.first_frames[i]},
+                             {"n_frames", g.n_frames[i]}});
+  write_file_atomic(out_dir + "/segments.json", j.dump(2) + "\n");
+}
+
+}  // namespace pcmdm

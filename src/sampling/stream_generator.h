@@ -1,0 +1,58 @@
+#pragma once
+// A stream of prompts in, one long motion out: text embeddings once per prompt, the chosen
+// sampler over the chosen schedule, then features -> motion -> joint positions.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "model/motion_model.h"
+#include "motion/features.h"
+#include "motion/motion.h"
+#include "sampling/sampler.h"
+#include "sampling/guided_denoiser.h"
+
+namespace pcmdm {
+
+struct Prompt {
+  std::string text;
+  double seconds = 0;
+};
+
+// "walk forward:3" -> {"walk forward", 3}; throws BadInput naming the argument.
+Prompt parse_prompt_argument(const std::string& arg);
+// [{"text": "walk forward", "seconds": 3}, ...]; throws BadInput naming the file.
+std::vector<Prompt> parse_prompts_json(const std::string& json_text, const std::string& where);
+
+struct GenerationOptions {
+  std::string sampler = "compositional";
+  int steps = 1000;             // 1000 = the full chain; fewer = respaced (improved-DDPM)
+  bool ddim = false;            // DDIM instead of ancestral sampling on the respaced chain
+  double guidance_scale = 2.0;  // s, Eq. 5
+  SamplerOptions sampler_options;
+  uint64_t seed = 0;
+};
+
+struct GeneratedMotion {
+  std::vector<Prompt> prompts;
+  std::vector<int> first_frames, n_frames;
+  double fps = 30;
+  Features features;            // unnormalised, [T, D]
+  Skeleton skeleton;            // Y-up, in the skeleton's unit
+  Motion motion;                // on `skeleton`
+  std::vector<float> joints;    // [T, J, 3], metres, Y-up
+  int64_t network_calls = 0;
+};
+
+// Frames for a prompt at the model's fps; throws BadInput when outside what the model supports.
+int frames_for(const MotionModel& model, const Prompt& prompt, int index);
+
+GeneratedMotion generate_stream(MotionModel& model, const std::vector<Prompt>& prompts,
+                                const GenerationOptions& options);
+
+// Writes joints.npy, features.npy, motion.bvh and segments.json into out_dir (atomically each).
+void write_generation(const std::string& out_dir, const GeneratedMotion& g, const GenerationOptions& o);
+
+// Turns a Z-up skeleton and motion into Y-up ones (BVH, viewers); Y-up input is returned as is.
+void convert_to_y_up(Skeleton& skeleton, Motion& motion);
+
+}  // namespace pcmdm

@@ -1,0 +1,153 @@
+#include "train/loss_log.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "render/image.h"
+#include "render/png_file.h"
+#include "render/text.h"
+#include "util/atomic_file.h"
+
+namespace pcmdm {
+
+std::string loss_csv_header() { return "step,loss,lr,seconds,grad_norm\n"; }
+
+std::string format_loss_line(const LossRecord& r) {
+  char line[160];
+  std::snprintf(line, sizeof line, "%lld,%.9g,%.6g,%.3f,%.6g\n", static_cast<long long>(r.step), r.loss, r.lr,
+                r.seconds, r.grad_norm);
+  return line;
+}
+
+std::vector<LossRecord> parse_loss_csv(const std::string& text) {
+  std::vector<LossRecord> out;
+  std::istringstream in(text);
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    LossRecord r;
+    long long step = 0;
+    char end = 0;
+    if (std::sscanf(line.c_str(), "%lld,%lf,%lf,%lf,%lf%c", &step, &r.loss, &r.lr, &r.seconds, &r.grad_norm,
+                    &end) != 5)
+      break;
+    r.step = step;
+    out.push_back(r);
+  }
+  return out;
+}
+
+std::vector<LossRecord> read_loss_log(const std::string& path, int64_t last_step) {
+  if (!file_exists(path)) return {};
+  std::vector<LossRecord> records = parse_loss_csv(read_file(path));
+  records.erase(std::remove_if(records.begin(), records.end(), [&](auto& r) { return r.step > last_step; }),
+                records.end());
+  return records;
+}
+
+void write_loss_log(const std::string& path, const std::vector<LossRecord>& records) {
+  std::string text = loss_csv_header();
+  for (const auto& r : records) text += format_loss_line(r);
+  write_file_atomic(path, text);
+}
+
+namespace {
+
+using render::Color;
+using render::Image;
+using render::Vec2;
+
+struct Plot {
+  int left = 78, right = 24, top = 44, bottom = 52;
+  int width = 880, height = 480;
+  double x_max = 1, y_lo = -2, y_hi = 0;  // y in log10 units
+  Vec2 at(double step, double loss) const {
+    const double w = width - left - right, h = height - top - bottom;
+    const double y = std::log10(std::max(loss, 1e-30));
+    return {left + w * step / x_max, top + h * (1.0 - (y - y_lo) / (y_hi - y_lo))};
+  }
+};
+
+std::string tick_label(double v) {
+  char s[32];
+  std::snprintf(s, sizeof s, "%g", v);
+  return s;
+}
+
+double nice_step(double range, int target_ticks) {
+  const double raw = range / target_ticks, p = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 5.0, 10.0})
+    if (m * p >= raw) return m * p;
+  return 10 * p;
+}
+
+void draw_axes(Image& img, const Plot& p, const std::string& title) {
+  const Color grid{225, 228, 234}, ink{60, 64, 72};
+  for (int decade = int(p.y_lo); decade <= int(p.y_hi); ++decade) {
+    for (int m = 1; m <= 9; ++m) {
+      const double v = m * std::pow(10.0, decade);
+      if (std::log10(v) > p.y_hi + 1e-9) break;
+      const double y = p.at(0, v).y;
+      draw_line(img, {double(p.left), y}, {double(p.width - p.right), y}, m == 1 ? 1.2 : 0.6, grid);
+      if (m == 1 || (p.y_hi - p.y_lo <= 2 && (m == 2 || m == 5))) {
+        const std::string label = tick_label(v);
+        render::draw_text(img, p.left - 8 - render::text_width(label, 13), y - 8, label, 13, ink);
+      }
+    }
+  }
+  const double step = nice_step(p.x_max, 6);
+  for (double x = 0; x <= p.x_max + 1e-9; x += step) {
+    const double px = p.at(x, 1).x;
+    draw_line(img, {px, double(p.top)}, {px, double(p.height - p.bottom)}, 0.6, grid);
+    const std::string label = tick_label(x);
+    render::draw_text(img, px - render::text_width(label, 13) / 2, p.height - p.bottom + 6, label, 13, ink);
+  }
+  draw_line(img, {double(p.left), double(p.height - p.bottom)},
+            {double(p.width - p.right), double(p.height - p.bottom)}, 1.2, ink);
+  draw_line(img, {double(p.left), double(p.top)}, {double(p.left), double(p.height - p.bottom)}, 1.2, ink);
+  render::draw_text(img, p.left, 12, title, 16, ink, true);
+  render::draw_text(img, (p.width - render::text_width("step", 13)) / 2, p.height - 22, "step", 13, ink);
+  render::draw_text(img, 8, p.top - 22, "loss (Eq. 7, log scale)", 13, ink);
+}
+
+}  // namespace
+
+void plot_loss_curve(const std::vector<LossRecord>& records, const std::string& png_path, const std::string& title) {
+  Plot p;
+  Image img(p.width, p.height, {255, 255, 255});
+  std::vector<LossRecord> finite;
+  for (const auto& r : records)
+    if (std::isfinite(r.loss) && r.loss > 0) finite.push_back(r);
+  if (!finite.empty()) {
+    double lo = finite[0].loss, hi = lo;
+    for (const auto& r : finite) lo = std::min(lo, r.loss), hi = std::max(hi, r.loss);
+    p.y_lo = std::floor(std::log10(lo));
+    p.y_hi = std::max(std::ceil(std::log10(hi)), p.y_lo + 1);
+    p.x_max = std::max<double>(1, double(finite.back().step));
+  }
+  draw_axes(img, p, title);
+  if (!finite.empty()) {
+    const size_t stride = std::max<size_t>(1, finite.size() / 2000);  // about two points per pixel
+    const size_t window = std::max<size_t>(1, finite.size() / 40);
+    std::vector<Vec2> raw, mean;
+    double sum = 0;
+    for (size_t i = 0; i < finite.size(); ++i) {
+      sum += finite[i].loss;
+      if (i >= window) sum -= finite[i - window].loss;
+      if (i % stride != 0 && i + 1 != finite.size()) continue;
+      raw.push_back(p.at(double(finite[i].step), finite[i].loss));
+      mean.push_back(p.at(double(finite[i].step), sum / double(std::min(i + 1, window))));
+    }
+    draw_polyline(img, raw, 1.0, render::hex_color(0x9db8e0), 0.8f);
+    draw_polyline(img, mean, 2.4, render::hex_color(0x1f4e9c));
+    char last[96];
+    std::snprintf(last, sizeof last, "step %lld: mean loss %.4g", static_cast<long long>(finite.back().step),
+                  sum / double(std::min(finite.size(), window)));
+    render::draw_text(img, p.width - p.right - render::text_width(last, 13), 16, last, 13, {60, 64, 72});
+  }
+  render::write_png(png_path, img);
+}
+
+}  // namespace pcmdm

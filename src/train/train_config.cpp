@@ -1,0 +1,173 @@
+#include "train/train_config.h"
+
+#include <cmath>
+
+#include "util/atomic_file.h"
+#include "util/error.h"
+
+namespace pcmdm {
+
+const char* history_name(HistorySource h) { return h == HistorySource::Model ? "model" : "gt"; }
+
+HistorySource parse_history(const std::string& name, const std::string& where) {
+  if (name == "model") return HistorySource::Model;
+  if (name == "gt") return HistorySource::GroundTruth;
+  fail_input(where, "unknown history source '" + name + "' (expected model or gt)");
+}
+
+const char* samples_name(SampleSource s) {
+  switch (s) {
+    case SampleSource::Clips: return "clips";
+    case SampleSource::Pairs: return "pairs";
+    case SampleSource::Both: return "both";
+  }
+  return "pairs";
+}
+
+SampleSource parse_samples(const std::string& name, const std::string& where) {
+  if (name == "clips") return SampleSource::Clips;
+  if (name == "pairs") return SampleSource::Pairs;
+  if (name == "both") return SampleSource::Both;
+  fail_input(where, "unknown sample source '" + name + "' (expected clips, pairs or both)");
+}
+
+nlohmann::json TrainOptions::to_json() const {
+  return {{"steps", steps},
+          {"batch_size", batch_size},
+          {"lr", lr},
+          {"weight_decay", weight_decay},
+          {"grad_clip", grad_clip},
+          {"text_drop_prob", text_drop_prob},
+          {"history", history_name(history)},
+          {"samples", samples_name(samples)},
+          {"num_timesteps", num_timesteps},
+          {"seed", seed},
+          {"save_every", save_every},
+          {"keep_checkpoints", keep_checkpoints}};
+}
+
+namespace {
+
+int64_t json_int(const nlohmann::json& v, const std::string& where, const std::string& key) {
+  check_input(v.is_number_integer(), where, "\"" + key + "\" must be an integer, got " + v.dump());
+  return v.get<int64_t>();
+}
+
+double json_number(const nlohmann::json& v, const std::string& where, const std::string& key) {
+  check_input(v.is_number(), where, "\"" + key + "\" must be a number, got " + v.dump());
+  return v.get<double>();
+}
+
+std::string json_string(const nlohmann::json& v, const std::string& where, const std::string& key) {
+  check_input(v.is_string(), where, "\"" + key + "\" must be a string, got " + v.dump());
+  return v.get<std::string>();
+}
+
+}  // namespace
+
+TrainOptions TrainOptions::from_json(const nlohmann::json& j, const std::string& where) {
+  check_input(j.is_object(), where, "training options must be a JSON object");
+  TrainOptions o;
+  for (const auto& [key, v] : j.items()) {
+    if (!key.empty() && key[0] == '_') continue;
+    if (key == "steps") o.steps = json_int(v, where, key);
+    else if (key == "batch_size") o.batch_size = int(json_int(v, where, key));
+    else if (key == "lr") o.lr = json_number(v, where, key);
+    else if (key == "weight_decay") o.weight_decay = json_number(v, where, key);
+    else if (key == "grad_clip") o.grad_clip = json_number(v, where, key);
+    else if (key == "text_drop_prob") o.text_drop_prob = json_number(v, where, key);
+    else if (key == "history") o.history = parse_history(json_string(v, where, key), where);
+    else if (key == "samples") o.samples = parse_samples(json_string(v, where, key), where);
+    else if (key == "num_timesteps") o.num_timesteps = int(json_int(v, where, key));
+    else if (key == "seed") o.seed = v.is_number_unsigned() ? v.get<uint64_t>() : uint64_t(json_int(v, where, key));
+    else if (key == "save_every") o.save_every = json_int(v, where, key);
+    else if (key == "keep_checkpoints") o.keep_checkpoints = int(json_int(v, where, key));
+    else fail_input(where, "unknown training option \"" + key + "\"");
+  }
+  o.validate(where);
+  return o;
+}
+
+void TrainOptions::validate(const std::string& where) const {
+  check_input(steps >= 1, where, "steps must be at least 1, got " + std::to_string(steps));
+  check_input(batch_size >= 1 && batch_size <= 65536, where,
+              "batch size must be 1..65536, got " + std::to_string(batch_size));
+  check_input(std::isfinite(lr) && lr > 0 && lr < 1, where, "learning rate must be in (0, 1)");
+  check_input(std::isfinite(weight_decay) && weight_decay >= 0 && weight_decay < 1, where,
+              "weight decay must be in [0, 1)");
+  check_input(std::isfinite(grad_clip) && grad_clip >= 0, where, "gradient clip must be >= 0 (0 = off)");
+  check_input(text_drop_prob >= 0 && text_drop_prob <= 1, where, "text drop probability must be in [0, 1]");
+  check_input(num_timesteps >= 2 && num_timesteps <= 100000, where, "num_timesteps must be 2..100000");
+  check_input(save_every >= 1, where, "save_every must be at least 1");
+  check_input(keep_checkpoints >= 1, where, "keep_checkpoints must be at least 1");
+}
+
+nlohmann::json RunConfig::to_json() const {
+  return {{"format", "pcmdm-run-1"},
+          {"denoiser", denoiser.to_json()},
+          {"text_encoder", {{"config", text_encoder.to_json()}, {"vocabulary", vocabulary.to_json()}}},
+          {"train", train.to_json()},
+          {"data", data}};
+}
+
+RunConfig RunConfig::from_json(const nlohmann::json& j, const std::string& where) {
+  check_input(j.is_object() && j.value("format", "") == "pcmdm-run-1", where,
+              "not a pcmdm run description (format)");
+  RunConfig c;
+  try {
+    c.denoiser = DenoiserConfig::from_json(j.at("denoiser"), where);
+    c.text_encoder = BuiltinTextEncoderConfig::from_json(j.at("text_encoder").at("config"), where);
+    c.vocabulary = WordTokenizer::from_json(j.at("text_encoder").at("vocabulary"), where);
+    c.train = TrainOptions::from_json(j.at("train"), where);
+    c.data = j.value("data", nlohmann::json::object());
+  } catch (const nlohmann::json::exception& e) {
+    fail_input(where, std::string("bad run description: ") + e.what());
+  }
+  return c;
+}
+
+RunConfig apply_config_file(RunConfig base, const nlohmann::json& file, const std::string& where) {
+  check_input(file.is_object(), where, "a config file must hold a JSON object");
+  if (!file.contains("denoiser") && !file.contains("text_encoder") && !file.contains("train")) {
+    base.denoiser = DenoiserConfig::from_json(file, where);  // flat DenoiserConfig keys
+    return base;
+  }
+  for (const auto& [key, v] : file.items()) {
+    if (!key.empty() && key[0] == '_') continue;
+    if (key == "denoiser") base.denoiser = DenoiserConfig::from_json(v, where + ": denoiser");
+    else if (key == "text_encoder") base.text_encoder = BuiltinTextEncoderConfig::from_json(v, where + ": text_encoder");
+    else if (key == "train") base.train = TrainOptions::from_json(v, where + ": train");
+    else fail_input(where, "unknown key \"" + key + "\" (expected denoiser, text_encoder, train)");
+  }
+  return base;
+}
+
+nlohmann::json read_json_file(const std::string& path) {
+  try {
+    return nlohmann::json::parse(read_file(path));
+  } catch (const nlohmann::json::parse_error& e) {
+    fail_input(path, std::string("not valid JSON: ") + e.what());
+  }
+}
+
+std::string resume_conflict(const RunConfig& stored, const RunConfig& resumed) {
+  auto differs = [](const nlohmann::json& a, const nlohmann::json& b, const std::string& what) {
+    if (a == b) return std::string();
+    return what + " differs: the run has " + a.dump() + ", this command asks for " + b.dump();
+  };
+  nlohmann::json a = stored.train.to_json(), b = resumed.train.to_json();
+  for (const char* free_key : {"steps", "save_every", "keep_checkpoints"}) {
+    a.erase(free_key);
+    b.erase(free_key);
+  }
+  for (const auto& d : {differs(stored.denoiser.to_json(), resumed.denoiser.to_json(), "the denoiser config"),
+                        differs(stored.text_encoder.to_json(), resumed.text_encoder.to_json(),
+                                "the text encoder config"),
+                        differs(a, b, "the training options"),
+                        differs(stored.data.value("fingerprint", ""), resumed.data.value("fingerprint", ""),
+                                "the data set (fingerprint)")})
+    if (!d.empty()) return d;
+  return "";
+}
+
+}  // namespace pcmdm

@@ -1,0 +1,69 @@
+#pragma once
+// Everything that defines a training run (DESIGN.md section 5, paper Eq. 7): the denoiser, the
+// built-in text encoder and its vocabulary, and the optimisation settings. Stored as RUN_DIR/run.json
+// and in every checkpoint's metadata, so a resumed run continues the same run.
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "model/denoiser.h"
+#include "text/builtin_text_encoder.h"
+#include "text/word_tokenizer.h"
+
+namespace pcmdm {
+
+// Where segment 2's past frames X^h come from in training.
+enum class HistorySource {
+  Model,        // the model's own (detached) x0 prediction of segment 1: the authors' choice
+  GroundTruth,  // the real last h frames of segment 1
+};
+// What the batches are drawn from.
+enum class SampleSource { Clips, Pairs, Both };
+
+const char* history_name(HistorySource h);  // "model", "gt"
+HistorySource parse_history(const std::string& name, const std::string& where);
+const char* samples_name(SampleSource s);  // "clips", "pairs", "both"
+SampleSource parse_samples(const std::string& name, const std::string& where);
+
+struct TrainOptions {
+  int64_t steps = 100000;
+  int batch_size = 32;
+  double lr = 1e-4;            // AdamW, constant (the authors')
+  double weight_decay = 0.0;   // the authors'
+  double grad_clip = 0.0;      // max global L2 norm of the gradient; 0 = no clipping
+  double text_drop_prob = 0.1; // classifier-free guidance training: text -> zeros per sample
+  HistorySource history = HistorySource::Model;
+  SampleSource samples = SampleSource::Pairs;
+  int num_timesteps = 1000;    // T, cosine schedule
+  uint64_t seed = 0;
+  int64_t save_every = 1000;   // checkpoint period in steps (and always at the end)
+  int keep_checkpoints = 2;
+
+  nlohmann::json to_json() const;
+  // Missing keys keep their defaults; unknown keys (except "_comments") are refused.
+  static TrainOptions from_json(const nlohmann::json& j, const std::string& where);
+  void validate(const std::string& where) const;
+};
+
+struct RunConfig {
+  DenoiserConfig denoiser;
+  BuiltinTextEncoderConfig text_encoder;
+  WordTokenizer vocabulary;  // built from all the dataset's texts
+  TrainOptions train;
+  nlohmann::json data = nlohmann::json::object();  // {"file", "name", "fingerprint", ...}
+
+  nlohmann::json to_json() const;
+  static RunConfig from_json(const nlohmann::json& j, const std::string& where);
+};
+
+// A --config file: either flat DenoiserConfig keys (configs/*.json) or
+// {"denoiser": {...}, "text_encoder": {...}, "train": {...}} (each part optional). The parts
+// present replace the matching parts of `base`; feature_dim and text_dim are set by the trainer.
+RunConfig apply_config_file(RunConfig base, const nlohmann::json& file, const std::string& where);
+nlohmann::json read_json_file(const std::string& path);  // BadInput naming the path
+
+// The fields of two configs that must agree for `resumed` to continue `stored`; "" when they do,
+// else a sentence naming the first difference. steps, save_every and keep_checkpoints may change.
+std::string resume_conflict(const RunConfig& stored, const RunConfig& resumed);
+
+}  // namespace pcmdm

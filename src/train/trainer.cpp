@@ -1,0 +1,267 @@
+#include "train/trainer.h"
+
+#include <zlib.h>
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+
+#include "model/motion_model.h"
+#include "util/atomic_file.h"
+#include "util/error.h"
+
+namespace pcmdm {
+namespace {
+
+uLong crc_bytes(uLong crc, const void* data, size_t n) {
+  return crc32(crc, reinterpret_cast<const Bytef*>(data), uInt(n));
+}
+
+AdamW::NamedParams named_parameters(torch::nn::Module& denoiser, torch::nn::Module& text) {
+  AdamW::NamedParams params;
+  for (const auto& p : denoiser.named_parameters(true)) params.emplace_back("denoiser." + p.key(), p.value());
+  for (const auto& p : text.named_parameters(true)) params.emplace_back("text." + p.key(), p.value());
+  return params;
+}
+
+double mean_of_last(const std::vector<LossRecord>& log, size_t n) {
+  if (log.empty() || n == 0) return 0;
+  const size_t k = std::min(n, log.size());
+  double sum = 0;
+  for (size_t i = log.size() - k; i < log.size(); ++i) sum += log[i].loss;
+  return sum / double(k);
+}
+
+int64_t newest_checkpoint_step(const std::string& run_dir) {
+  const auto all = list_checkpoints(run_dir);
+  if (all.empty()) return -1;
+  const std::string name = all.front().substr(all.front().rfind('/') + 1);
+  return std::stoll(name.substr(std::string("checkpoint-").size()));
+}
+
+}  // namespace
+
+std::string dataset_fingerprint(const Dataset& d) {
+  uLong crc = crc32(0L, Z_NULL, 0);
+  crc = crc_bytes(crc, d.name.data(), d.name.size());
+  crc = crc_bytes(crc, &d.dim, sizeof d.dim);
+  crc = crc_bytes(crc, d.mean.data(), d.mean.size() * sizeof(float));
+  crc = crc_bytes(crc, d.std.data(), d.std.size() * sizeof(float));
+  for (const auto* samples : {&d.clips, &d.pairs}) {
+    const uint64_t n = samples->size();
+    crc = crc_bytes(crc, &n, sizeof n);
+    for (const Sample& s : *samples) {
+      crc = crc_bytes(crc, s.source.data(), s.source.size());
+      const int32_t fields[3] = {int32_t(s.split), s.first_frame, s.n_frames()};
+      crc = crc_bytes(crc, fields, sizeof fields);
+    }
+  }
+  char hex[16];
+  std::snprintf(hex, sizeof hex, "%08lx", static_cast<unsigned long>(crc));
+  return hex;
+}
+
+RunConfig make_run_config(const Dataset& dataset, RunConfig c, const std::string& data_file) {
+  const std::string where = "training config";
+  c.denoiser.feature_dim = dataset.dim;
+  c.denoiser.text_dim = c.text_encoder.dim;
+  c.denoiser.validate(where);
+  c.train.validate(where);
+  check_input(c.denoiser.max_frames >= dataset.max_len, where,
+              "max_frames " + std::to_string(c.denoiser.max_frames) + " is below the data's longest segment (" +
+                  std::to_string(dataset.max_len) + " frames)");
+  c.vocabulary = WordTokenizer::build(all_texts(dataset));
+  c.data = {{"file", data_file},
+            {"name", dataset.name},
+            {"fingerprint", dataset_fingerprint(dataset)},
+            {"fps", dataset.fps},
+            {"clips", dataset.clips.size()},
+            {"pairs", dataset.pairs.size()}};
+  if (dataset.name == "bandai")
+    c.data["licence"] = "CC BY-NC 4.0 (Bandai Namco Research Motion dataset): non-commercial use only";
+  return c;
+}
+
+Trainer::Trainer(const Dataset& dataset, RunConfig config, std::string run_dir, torch::Device device)
+    : config_(std::move(config)),
+      skeleton_(dataset.skeleton),
+      fps_(dataset.fps),
+      feature_options_(dataset.feature_options),
+      mean_(dataset.mean),
+      std_(dataset.std),
+      min_len_(dataset.min_len),
+      max_len_(dataset.max_len),
+      run_dir_(std::move(run_dir)),
+      device_(device),
+      diffusion_(GaussianDiffusion::cosine(config_.train.num_timesteps, config_.train.num_timesteps, device)),
+      training_set_(dataset, config_.train.samples, config_.train.seed),
+      rng_(config_.train.seed) {
+  check_input(config_.denoiser.feature_dim == dataset.dim, "training config",
+              "feature_dim does not match the data (" + std::to_string(dataset.dim) + ")");
+  check_input(config_.train.samples == SampleSource::Clips ||
+                  config_.denoiser.past_frames <= training_set_.min_segment_frames(),
+              "training config",
+              "past_frames " + std::to_string(config_.denoiser.past_frames) +
+                  " exceeds the shortest training segment (" + std::to_string(training_set_.min_segment_frames()) +
+                  " frames)");
+  torch::manual_seed(config_.train.seed);  // the initial weights
+  denoiser_ = Denoiser(config_.denoiser);
+  text_ = BuiltinTextEncoder(config_.text_encoder, config_.vocabulary);
+  denoiser_->to(device_);
+  text_->to(device_);
+  denoiser_->train();
+  text_->train();
+  AdamWOptions adam;
+  adam.lr = config_.train.lr;
+  adam.weight_decay = config_.train.weight_decay;
+  optimizer_.emplace(named_parameters(*denoiser_, *text_), adam);
+  progress_.rng = rng_.state();
+}
+
+void Trainer::start() {
+  check_input(!file_exists(run_dir_ + "/run.json") && list_checkpoints(run_dir_).empty(), run_dir_,
+              "already holds a training run; continue it with --resume or choose another --out");
+  make_directories(run_dir_);
+  write_file_atomic(run_dir_ + "/run.json", config_.to_json().dump(2) + "\n");
+  log_.clear();
+  write_loss_log(run_dir_ + "/loss.csv", log_);
+}
+
+void Trainer::resume(const std::function<void(const std::string&)>& on_message) {
+  const std::vector<std::string> checkpoints = list_checkpoints(run_dir_);
+  check_input(!checkpoints.empty(), run_dir_, "no checkpoint to resume from (no checkpoint-*.safetensors)");
+  std::string refused;
+  for (const std::string& path : checkpoints) {
+    SafeTensorsFile f;
+    try {
+      f = read_checkpoint(path);
+    } catch (const Error& e) {
+      refused += std::string(refused.empty() ? "" : "; ") + e.what();
+      if (on_message) on_message(std::string(e.what()) + "; trying the previous checkpoint");
+      continue;
+    }
+    const std::string conflict = resume_conflict(checkpoint_config(f, path), config_);
+    check_input(conflict.empty(), path, "cannot resume: " + conflict);
+    restore_checkpoint(f, path, *denoiser_, *text_, *optimizer_, progress_);
+    rng_ = TrainRng::from_state(progress_.rng);
+    log_ = read_loss_log(run_dir_ + "/loss.csv", progress_.step);
+    write_loss_log(run_dir_ + "/loss.csv", log_);  // drops the lines of steps to be redone
+    write_file_atomic(run_dir_ + "/run.json", config_.to_json().dump(2) + "\n");
+    if (on_message) on_message("resuming " + path + " at step " + std::to_string(progress_.step));
+    return;
+  }
+  fail_input(run_dir_, "no usable checkpoint: " + refused);
+}
+
+torch::Tensor Trainer::step_loss(const TrainCallbacks& callbacks, int64_t step) {
+  const TrainOptions& o = config_.train;
+  const TrainBatch batch = training_set_.batch(progress_.step, o.batch_size, rng_).to(device_);
+  StepDraws draws = draw_step(rng_, batch.first.rows(), batch.second.rows(), o.num_timesteps, o.text_drop_prob);
+  draws.t = draws.t.to(device_);
+  draws.keep_text_first = draws.keep_text_first.to(device_);
+  draws.keep_text_second = draws.keep_text_second.to(device_);
+  torch::manual_seed(draws.torch_seed);  // this step's noise and dropout
+  torch::Tensor loss = pair_objective(*denoiser_, *text_, diffusion_, batch, draws, o.history).loss;
+  if (callbacks.transform_loss) loss = callbacks.transform_loss(loss, step);
+  return loss;
+}
+
+double Trainer::clip_gradients() {
+  torch::NoGradGuard no_grad;
+  std::vector<torch::Tensor> norms;
+  for (const auto& [name, p] : optimizer_->params())
+    if (p.grad().defined()) norms.push_back(p.grad().norm(2));
+  if (norms.empty()) return 0;
+  const double total = torch::stack(norms).norm(2).item<double>();
+  const double max_norm = config_.train.grad_clip;
+  if (max_norm > 0 && total > max_norm) {
+    const double scale = max_norm / (total + 1e-6);
+    for (const auto& [name, p] : optimizer_->params())
+      if (p.grad().defined()) p.mutable_grad().mul_(scale);
+  }
+  return total;
+}
+
+TrainResult Trainer::run(const TrainCallbacks& callbacks) {
+  using clock = std::chrono::steady_clock;
+  const auto session_start = clock::now();
+  const double seconds_before = progress_.seconds;
+  const int64_t first_step = progress_.step, total = config_.train.steps;
+  const std::string csv = run_dir_ + "/loss.csv";
+  size_t session_records = 0;
+  auto elapsed = [&] { return std::chrono::duration<double>(clock::now() - session_start).count(); };
+  TrainResult result;
+
+  while (progress_.step < total) {
+    if (callbacks.stop_requested && callbacks.stop_requested()) {
+      save();
+      result.status = TrainResult::Status::Interrupted;
+      result.message = "interrupted at step " + std::to_string(progress_.step) + "; saved a checkpoint (resume with --resume)";
+      break;
+    }
+    const int64_t step = progress_.step + 1;
+    optimizer_->zero_grad();
+    torch::Tensor loss = step_loss(callbacks, step);
+    const double value = loss.item<double>();
+    double grad_norm = NAN;
+    if (std::isfinite(value)) {
+      loss.backward();
+      grad_norm = clip_gradients();
+    }
+    if (!std::isfinite(value) || !std::isfinite(grad_norm)) {
+      const int64_t good = newest_checkpoint_step(run_dir_);
+      result.status = TrainResult::Status::NonFinite;
+      result.message = std::string(std::isfinite(value) ? "the gradient" : "the loss") + " is " +
+                       (std::isnan(std::isfinite(value) ? grad_norm : value) ? "NaN" : "infinite") + " at step " +
+                       std::to_string(step) + "; training stopped without saving. " +
+                       (good >= 0 ? "The last good checkpoint (step " + std::to_string(good) + ") is kept"
+                                  : std::string("No checkpoint was written yet")) +
+                       "; try a lower --lr or --grad-clip";
+      break;
+    }
+    optimizer_->step();
+    progress_.step = step;
+    progress_.rng = rng_.state();
+    progress_.seconds = seconds_before + elapsed();
+    const LossRecord record{step, value, config_.train.lr, progress_.seconds, grad_norm};
+    log_.push_back(record);
+    ++session_records;
+    std::ofstream(csv, std::ios::app) << format_loss_line(record);
+    if (callbacks.on_step) callbacks.on_step(record, double(step - first_step) / std::max(elapsed(), 1e-9));
+    if (step % config_.train.save_every == 0 || step == total) save();
+  }
+  result.step = progress_.step;
+  result.recent_loss = mean_of_last(log_, std::min<size_t>(session_records, 100));
+  if (result.status == TrainResult::Status::Finished)
+    result.message = "trained to step " + std::to_string(progress_.step);
+  return result;
+}
+
+void Trainer::save() {
+  write_checkpoint(run_dir_, make_checkpoint(*denoiser_, *text_, *optimizer_, progress_, config_, mean_, std_),
+                   progress_.step, config_.train.keep_checkpoints);
+  MotionModel model;
+  model.config = config_.denoiser;
+  model.denoiser = denoiser_;
+  model.text_encoder = text_.ptr();
+  model.text_module = text_.ptr();
+  model.mean = mean_;
+  model.std = std_;
+  model.skeleton = skeleton_;
+  model.fps = fps_;
+  model.feature_options = feature_options_;
+  model.min_frames = min_len_;
+  model.max_frames = max_len_;
+  model.provenance = {{"data", config_.data},
+                      {"arch", config_.denoiser.past_frames > 0 ? "pcmdm" : "mdm"},
+                      {"step", progress_.step},
+                      {"recent_loss", mean_of_last(log_, 100)},
+                      {"train", config_.train.to_json()},
+                      {"text_encoder", "builtin"}};
+  model.save(run_dir_);
+  plot_loss_curve(log_, run_dir_ + "/loss.png",
+                  "pcmdm train: " + std::string(config_.denoiser.past_frames > 0 ? "PCMDM" : "MDM") + " on " +
+                      config_.data.value("name", std::string("data")));
+}
+
+}  // namespace pcmdm

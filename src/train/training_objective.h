@@ -1,0 +1,55 @@
+#pragma once
+// The training objective of PCMDM on pairs (paper Eq. 7, the authors' training loop):
+//   t ~ U{0..T-1}, shared by both segments of a pair
+//   x0_hat^1 = Y(q(x^1_t | x^1_0), t, P^1)                 segment 1, no past
+//   x0_hat^2 = Y(q(x^2_t | x^2_0), t, P^2, X^h)            X^h = last h frames of segment 1:
+//              sg[x0_hat^1] (history "model", the authors') or x^1_0 (history "gt")
+//   L = ||x^1_0 - x0_hat^1||^2 + ||x^2_0 - x0_hat^2||^2    each a mean over real frames and dims
+// with the text embedding replaced by zeros with probability p per row (classifier-free guidance).
+// MDM (past_frames = 0) sees segment 2 as one more independent segment.
+#include <torch/torch.h>
+
+#include <cstdint>
+
+#include "diffusion/gaussian_diffusion.h"
+#include "model/denoiser.h"
+#include "text/builtin_text_encoder.h"
+#include "train/train_config.h"
+#include "train/train_rng.h"
+#include "train/training_set.h"
+
+namespace pcmdm {
+
+// Eq. 7 on padded rows: per row, the mean of (x0_hat - x0)^2 over its real frames and all
+// dimensions; then the mean over rows (MDM's masked_l2). x [B, T, D], mask [B, T] bool.
+torch::Tensor masked_mse(const torch::Tensor& x0_hat, const torch::Tensor& x0, const torch::Tensor& mask);
+
+// The last h real frames of each row: x [B, T, D], lengths [B] (each >= h) -> [B, h, D].
+torch::Tensor last_frames(const torch::Tensor& x, const torch::Tensor& lengths, int64_t h);
+
+// Classifier-free guidance training: rows with keep[b] = false get an all-zero text embedding.
+torch::Tensor drop_text(const torch::Tensor& text_emb, const torch::Tensor& keep);
+
+// The randomness of one training step, all drawn from the trainer's own generator.
+struct StepDraws {
+  torch::Tensor t;                 // [B] int64 in 0..T-1, one per row, shared by its two segments
+  torch::Tensor keep_text_first;   // [B] bool, false with probability text_drop_prob
+  torch::Tensor keep_text_second;  // [P] bool, the same for segment 2 (independent draws)
+  uint64_t torch_seed = 0;         // seeds torch's generators for this step's noise and dropout
+};
+StepDraws draw_step(TrainRng& rng, int64_t rows, int64_t pair_rows, int num_timesteps, double text_drop_prob);
+
+struct ObjectiveTerms {
+  torch::Tensor loss;          // first + second (a scalar)
+  torch::Tensor first, second; // the two Eq. 7 terms; second is 0 without pair rows
+  torch::Tensor past;          // [P, h, D] what segment 2 was conditioned on (undefined for MDM)
+  torch::Tensor text_first;    // [B, text_dim] the text embeddings segment 1 saw (after dropout)
+};
+
+// One evaluation of the objective. Draws the diffusion noise from torch's generator (seed it
+// with draws.torch_seed first for reproducible steps). Everything must be on the modules' device.
+ObjectiveTerms pair_objective(DenoiserImpl& denoiser, BuiltinTextEncoderImpl& text_encoder,
+                              const GaussianDiffusion& diffusion, const TrainBatch& batch,
+                              const StepDraws& draws, HistorySource history);
+
+}  // namespace pcmdm

@@ -1,0 +1,111 @@
+#include "train/training_set.h"
+
+#include <algorithm>
+#include <cstring>
+
+#include "util/error.h"
+
+namespace pcmdm {
+
+TrainBatch TrainBatch::to(torch::Device device) const {
+  auto move = [&](const SegmentBatch& s) {
+    SegmentBatch m = s;
+    if (s.rows() == 0) return m;
+    m.x0 = s.x0.to(device);
+    m.mask = s.mask.to(device);
+    m.lengths = s.lengths.to(device);
+    return m;
+  };
+  TrainBatch b{move(first), move(second), pair_rows.defined() ? pair_rows.to(device) : pair_rows};
+  return b;
+}
+
+TrainingSet::TrainingSet(const Dataset& dataset, SampleSource source, uint64_t seed)
+    : dim_(dataset.dim), seed_(seed) {
+  check_input(dataset.dim > 0 && int(dataset.mean.size()) == dataset.dim && int(dataset.std.size()) == dataset.dim,
+              "dataset " + dataset.name, "has no normalisation statistics for its " + std::to_string(dataset.dim) +
+                                             " feature dimensions");
+  auto take = [&](const std::vector<Sample>& samples) {
+    for (const Sample& s : samples) {
+      if (s.split != Split::Train) continue;
+      Item item{s.features, s.segments};
+      dataset.normalise(item.features.data(), s.n_frames());
+      items_.push_back(std::move(item));
+    }
+  };
+  if (source != SampleSource::Pairs) take(dataset.clips);
+  if (source != SampleSource::Clips) take(dataset.pairs);
+  check_input(!items_.empty(), "dataset " + dataset.name,
+              std::string("its train split has no ") +
+                  (source == SampleSource::Clips ? "clips" : source == SampleSource::Pairs ? "pairs" : "samples") +
+                  " to train on");
+  min_segment_frames_ = items_[0].segments[0].n_frames;
+  for (const Item& item : items_)
+    for (const Segment& seg : item.segments) {
+      check_input(!seg.texts.empty(), "dataset " + dataset.name, "a training segment has no text");
+      min_segment_frames_ = std::min(min_segment_frames_, seg.n_frames);
+    }
+}
+
+int64_t TrainingSet::item_at(int64_t k) {
+  const int64_t n = size(), epoch = k / n;
+  if (epoch != cached_epoch_) {  // Fisher-Yates with a generator owned by (seed, epoch)
+    TrainRng rng(seed_ ^ (0x5851f42d4c957f2dULL * uint64_t(epoch + 1)));
+    order_.resize(size_t(n));
+    for (int64_t i = 0; i < n; ++i) order_[size_t(i)] = i;
+    for (int64_t i = n - 1; i > 0; --i) std::swap(order_[size_t(i)], order_[rng.below(uint64_t(i + 1))]);
+    cached_epoch_ = epoch;
+  }
+  return order_[size_t(k % n)];
+}
+
+SegmentBatch TrainingSet::pad(const std::vector<const Item*>& rows, int segment, TrainRng& rng) const {
+  SegmentBatch b;
+  const int64_t count = int64_t(rows.size());
+  int64_t longest = 0;
+  for (const Item* it : rows) longest = std::max<int64_t>(longest, it->segments[size_t(segment)].n_frames);
+  std::vector<float> x(size_t(count * longest * dim_), 0.f);
+  std::vector<int64_t> lengths;
+  for (int64_t r = 0; r < count; ++r) {
+    const Item& it = *rows[size_t(r)];
+    int offset = 0;
+    for (int s = 0; s < segment; ++s) offset += it.segments[size_t(s)].n_frames;
+    const Segment& seg = it.segments[size_t(segment)];
+    std::memcpy(&x[size_t(r * longest * dim_)], &it.features[size_t(offset) * size_t(dim_)],
+                sizeof(float) * size_t(seg.n_frames) * size_t(dim_));
+    lengths.push_back(seg.n_frames);
+    b.texts.push_back(seg.texts[rng.below(seg.texts.size())]);  // one phrasing at random
+  }
+  b.x0 = torch::tensor(x).view({count, longest, dim_});
+  b.lengths = torch::tensor(lengths, torch::kInt64);
+  b.mask = torch::arange(longest, torch::kInt64).unsqueeze(0) < b.lengths.unsqueeze(1);
+  return b;
+}
+
+TrainBatch TrainingSet::batch(int64_t step, int batch_size, TrainRng& rng) {
+  std::vector<const Item*> rows, pairs;
+  std::vector<int64_t> pair_rows;
+  for (int i = 0; i < batch_size; ++i) {
+    const Item* it = &items_[size_t(item_at(step * batch_size + i))];
+    if (it->segments.size() >= 2) {
+      pair_rows.push_back(int64_t(rows.size()));
+      pairs.push_back(it);
+    }
+    rows.push_back(it);
+  }
+  TrainBatch b;
+  b.first = pad(rows, 0, rng);
+  if (!pairs.empty()) b.second = pad(pairs, 1, rng);
+  b.pair_rows = torch::tensor(pair_rows, torch::kInt64);
+  return b;
+}
+
+std::vector<std::string> all_texts(const Dataset& dataset) {
+  std::vector<std::string> texts;
+  for (const auto* samples : {&dataset.clips, &dataset.pairs})
+    for (const Sample& s : *samples)
+      for (const Segment& seg : s.segments) texts.insert(texts.end(), seg.texts.begin(), seg.texts.end());
+  return texts;
+}
+
+}  // namespace pcmdm

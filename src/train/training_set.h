@@ -1,0 +1,67 @@
+#pragma once
+// The train split as the trainer sees it: normalised features ((x - mean) / std), drawn in epochs
+// (a fresh permutation per epoch, a pure function of the seed and the epoch, so the order needs no
+// saved state), padded into batches with a frame mask. A pair gives both segments; a clip only the
+// first. Every sample contributes one phrasing of each segment's text, chosen at random.
+#include <torch/torch.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "data/dataset.h"
+#include "train/train_config.h"
+#include "train/train_rng.h"
+
+namespace pcmdm {
+
+// One segment of every row of a batch, padded to the longest.
+struct SegmentBatch {
+  torch::Tensor x0;       // [B, T, D] float32, normalised; zeros at padding
+  torch::Tensor mask;     // [B, T] bool, true at real frames
+  torch::Tensor lengths;  // [B] int64
+  std::vector<std::string> texts;
+  int64_t rows() const { return x0.defined() ? x0.size(0) : 0; }
+};
+
+struct TrainBatch {
+  SegmentBatch first;            // every row
+  SegmentBatch second;           // the rows that are pairs, in order (may be empty)
+  torch::Tensor pair_rows;       // [P] int64: row of `first` for each row of `second`
+  TrainBatch to(torch::Device device) const;
+};
+
+class TrainingSet {
+ public:
+  // The train split of `dataset` under `source`; BadInput when it holds no sample of that kind.
+  TrainingSet(const Dataset& dataset, SampleSource source, uint64_t seed);
+
+  int64_t size() const { return int64_t(items_.size()); }
+  int dim() const { return dim_; }
+  int min_segment_frames() const { return min_segment_frames_; }
+
+  // Rows step * batch_size .. + batch_size - 1 of the endless epoch-by-epoch stream; phrasings
+  // are drawn from `rng`.
+  TrainBatch batch(int64_t step, int batch_size, TrainRng& rng);
+  // The sample at position k of that stream (index into the internal item list).
+  int64_t item_at(int64_t k);
+
+ private:
+  struct Item {
+    std::vector<float> features;  // normalised, sum(n_frames) x dim
+    std::vector<Segment> segments;
+  };
+  std::vector<Item> items_;
+  int dim_ = 0;
+  int min_segment_frames_ = 0;
+  uint64_t seed_ = 0;
+  int64_t cached_epoch_ = -1;
+  std::vector<int64_t> order_;
+
+  SegmentBatch pad(const std::vector<const Item*>& rows, int segment, TrainRng& rng) const;
+};
+
+// Every text of every sample (all splits), for the vocabulary of the built-in text encoder.
+std::vector<std::string> all_texts(const Dataset& dataset);
+
+}  // namespace pcmdm

@@ -1,0 +1,1 @@
+// Compiled once to build the LibTorch precompiled header that the torch modules reuse.

@@ -1,0 +1,209 @@
+// The denoiser's contract: shapes, masking (padding, rows without a past), batching, conditioning,
+// parameters, determinism, and that it can learn.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <functional>
+#include <limits>
+
+#include "model/denoiser.h"
+#include "util/error.h"
+
+namespace pcmdm {
+namespace {
+
+torch::Device test_device() {
+  const char* d = std::getenv("PCMDM_TEST_DEVICE");
+  if (d && std::string(d) == "cuda" && torch::cuda::is_available()) return torch::kCUDA;
+  return torch::kCPU;
+}
+
+constexpr int kD = 12, kText = 16, kPast = 3;
+
+DenoiserConfig small_config(int past_frames = kPast) {
+  DenoiserConfig c;
+  c.feature_dim = kD;
+  c.latent_dim = 32;
+  c.num_heads = 4;
+  c.ff_dim = 64;
+  c.num_layers = 2;
+  c.dropout = 0.1;
+  c.past_frames = past_frames;
+  c.text_dim = kText;
+  c.max_frames = 40;
+  return c;
+}
+
+Denoiser make_eval_model(int past_frames = kPast, uint64_t seed = 1) {
+  torch::manual_seed(seed);
+  Denoiser m(small_config(past_frames));
+  m->to(test_device());
+  m->eval();
+  return m;
+}
+
+torch::Tensor randn(std::vector<int64_t> shape) { return torch::randn(shape).to(test_device()); }
+torch::Tensor steps(std::vector<int64_t> t) { return torch::tensor(t, torch::kInt64).to(test_device()); }
+torch::Tensor bools(std::vector<int64_t> v) { return torch::tensor(v).to(torch::kBool).to(test_device()); }
+double max_abs(const torch::Tensor& a) { return a.abs().max().item<double>(); }
+
+// Different shapes take different BLAS blockings, so "the same" means equal to float rounding.
+constexpr double kSame = 1e-5;
+
+TEST(Denoiser, OutputHasTheShapeOfXt) {
+  torch::NoGradGuard no_grad;
+  Denoiser m = make_eval_model();
+  const torch::Tensor out = m->forward(randn({3, 17, kD}), steps({0, 500, 999}), randn({3, kText}),
+                                       randn({3, kPast, kD}));
+  EXPECT_EQ(out.sizes(), (std::vector<int64_t>{3, 17, kD}));
+  EXPECT_TRUE(torch::isfinite(out).all().item<bool>());
+}
+
+TEST(Denoiser, PaddingFramesDoNotChangeRealFrames) {
+  torch::NoGradGuard no_grad;
+  Denoiser m = make_eval_model();
+  const torch::Tensor x = randn({1, 10, kD}), t = steps({321}), c = randn({1, kText});
+  const torch::Tensor past = randn({1, kPast, kD});
+  const torch::Tensor alone = m->forward(x, t, c, past);
+  const torch::Tensor mask = torch::cat({torch::ones({1, 10}), torch::zeros({1, 6})}, 1).to(torch::kBool).to(test_device());
+  const torch::Tensor padded = torch::cat({x, randn({1, 6, kD})}, 1);
+  const torch::Tensor garbage = torch::cat({x, torch::full({1, 6, kD}, std::numeric_limits<float>::quiet_NaN()).to(test_device())}, 1);
+  const torch::Tensor out1 = m->forward(padded, t, c, past, {}, mask).slice(1, 0, 10);
+  const torch::Tensor out2 = m->forward(garbage, t, c, past, {}, mask).slice(1, 0, 10);
+  EXPECT_LT(max_abs(out1 - alone), kSame);
+  EXPECT_LT(max_abs(out2 - alone), kSame);
+}
+
+TEST(Denoiser, BatchMixingRowsWithAndWithoutPastGivesEachRowItsOwnOutput) {
+  torch::NoGradGuard no_grad;
+  Denoiser m = make_eval_model();
+  const torch::Tensor x = randn({3, 14, kD}), t = steps({10, 500, 999}), c = randn({3, kText});
+  torch::Tensor past = randn({3, kPast, kD});
+  past[1].fill_(std::numeric_limits<float>::quiet_NaN());  // row 1 has no past: its past is unused
+  const torch::Tensor has_past = bools({1, 0, 1});
+  const torch::Tensor mask = torch::ones({3, 14}).to(torch::kBool).to(test_device());
+  mask[0].slice(0, 9).fill_(false);  // row 0 has 9 real frames
+  const torch::Tensor batch = m->forward(x, t, c, past, has_past, mask);
+
+  const torch::Tensor row0 = m->forward(x.slice(0, 0, 1).slice(1, 0, 9), t.slice(0, 0, 1),
+                                        c.slice(0, 0, 1), past.slice(0, 0, 1));
+  const torch::Tensor row1 = m->forward(x.slice(0, 1, 2), t.slice(0, 1, 2), c.slice(0, 1, 2));
+  const torch::Tensor row2 = m->forward(x.slice(0, 2, 3), t.slice(0, 2, 3), c.slice(0, 2, 3),
+                                        past.slice(0, 2, 3));
+  EXPECT_LT(max_abs(batch.slice(0, 0, 1).slice(1, 0, 9) - row0), kSame);
+  EXPECT_LT(max_abs(batch.slice(0, 1, 2) - row1), kSame);
+  EXPECT_LT(max_abs(batch.slice(0, 2, 3) - row2), kSame);
+}
+
+TEST(Denoiser, ThePastChangesTheOutputOnlyForRowsThatHaveOne) {
+  torch::NoGradGuard no_grad;
+  Denoiser m = make_eval_model();
+  const torch::Tensor x = randn({2, 8, kD}), t = steps({200, 200}), c = randn({2, kText});
+  const torch::Tensor has_past = bools({1, 0});
+  const torch::Tensor a = m->forward(x, t, c, randn({2, kPast, kD}), has_past);
+  const torch::Tensor b = m->forward(x, t, c, randn({2, kPast, kD}), has_past);
+  EXPECT_GT(max_abs(a[0] - b[0]), 1e-3);
+  EXPECT_EQ(max_abs(a[1] - b[1]), 0.0);
+  // a past versus none at all
+  const torch::Tensor none = m->forward(x, t, c);
+  EXPECT_GT(max_abs(a[0] - none[0]), 1e-3);
+}
+
+TEST(Denoiser, TextAndTimestepChangeTheOutput) {
+  torch::NoGradGuard no_grad;
+  Denoiser m = make_eval_model();
+  const torch::Tensor x = randn({1, 8, kD}), c = randn({1, kText});
+  const torch::Tensor base = m->forward(x, steps({100}), c);
+  EXPECT_GT(max_abs(m->forward(x, steps({100}), randn({1, kText})) - base), 1e-3);
+  EXPECT_GT(max_abs(m->forward(x, steps({100}), torch::zeros_like(c)) - base), 1e-3);  // unconditional
+  EXPECT_GT(max_abs(m->forward(x, steps({900}), c) - base), 1e-3);
+}
+
+// Parameters counted by hand: Linear(a, b) has a b + b, a post-LN encoder layer has attention
+// (4 d^2 + 4 d), feed-forward (2 d ff + ff + d) and two LayerNorms (4 d).
+int64_t expected_parameters(const DenoiserConfig& c) {
+  const int64_t d = c.latent_dim, D = c.feature_dim, ff = c.ff_dim;
+  const int64_t layer = 4 * d * d + 4 * d + 2 * d * ff + ff + d + 4 * d;
+  int64_t n = 2 * (d * d + d) + (c.text_dim * d + d) + (D * d + d) + (d * D + D) + c.num_layers * layer;
+  if (c.past_frames > 0) n += (D * d + d) + d;  // past projection and separator
+  return n;
+}
+
+int64_t count_parameters(torch::nn::Module& m) {
+  int64_t n = 0;
+  for (const auto& p : m.parameters()) n += p.numel();
+  return n;
+}
+
+TEST(Denoiser, MdmHasNoPastParametersAndIgnoresAPast) {
+  torch::NoGradGuard no_grad;
+  Denoiser mdm = make_eval_model(0);
+  for (const auto& item : mdm->named_parameters()) {
+    EXPECT_EQ(item.key().find("past"), std::string::npos) << item.key();
+    EXPECT_EQ(item.key().find("separator"), std::string::npos) << item.key();
+  }
+  EXPECT_EQ(count_parameters(*mdm), expected_parameters(small_config(0)));
+  Denoiser pcmdm = make_eval_model(kPast);
+  EXPECT_EQ(count_parameters(*pcmdm), expected_parameters(small_config(kPast)));
+  const torch::Tensor x = randn({1, 6, kD}), t = steps({5}), c = randn({1, kText});
+  EXPECT_TRUE(torch::equal(mdm->forward(x, t, c), mdm->forward(x, t, c, randn({1, 5, kD}))));
+}
+
+TEST(Denoiser, SameSeedGivesTheSameNetworkAndOutput) {
+  torch::NoGradGuard no_grad;
+  torch::manual_seed(3);
+  const torch::Tensor x = randn({2, 7, kD}), c = randn({2, kText}), past = randn({2, kPast, kD});
+  const torch::Tensor a = make_eval_model(kPast, 11)->forward(x, steps({1, 2}), c, past);
+  const torch::Tensor b = make_eval_model(kPast, 11)->forward(x, steps({1, 2}), c, past);
+  const torch::Tensor other = make_eval_model(kPast, 12)->forward(x, steps({1, 2}), c, past);
+  EXPECT_TRUE(torch::equal(a, b));
+  EXPECT_GT(max_abs(a - other), 1e-3);
+}
+
+TEST(Denoiser, RejectsInputsThatDoNotFitTheConfig) {
+  torch::NoGradGuard no_grad;
+  Denoiser m = make_eval_model();
+  const auto expect_bad = [](const std::function<void()>& f, const std::string& what) {
+    try {
+      f();
+      ADD_FAILURE() << "accepted " << what;
+    } catch (const Error& e) {
+      EXPECT_EQ(e.kind(), ErrorKind::BadInput) << what;
+    }
+  };
+  const torch::Tensor t = steps({1}), c = randn({1, kText});
+  expect_bad([&] { m->forward(randn({1, 41, kD}), t, c); }, "41 frames (max 40)");
+  expect_bad([&] { m->forward(randn({1, 8, kD + 1}), t, c); }, "wrong feature size");
+  expect_bad([&] { m->forward(randn({1, 8, kD}), t, randn({1, kText + 1})); }, "wrong text size");
+  expect_bad([&] { m->forward(randn({1, 8, kD}), t, c, randn({1, kPast + 1, kD})); }, "wrong past");
+  expect_bad([&] { m->forward(randn({1, 8, kD}), steps({1, 2}), c); }, "wrong timesteps");
+  expect_bad([] { Denoiser(DenoiserConfig::from_json({{"latent_dim", 30}, {"num_heads", 4}})); },
+             "heads not dividing latent");
+}
+
+TEST(Denoiser, TinyModelOverfitsOneMapping) {
+  torch::manual_seed(5);
+  DenoiserConfig cfg = small_config();
+  cfg.latent_dim = 64;
+  cfg.ff_dim = 128;
+  cfg.dropout = 0.0;
+  Denoiser m(cfg);
+  m->to(test_device());
+  const torch::Tensor x_t = randn({4, 16, kD}), x0 = randn({4, 16, kD});
+  const torch::Tensor t = steps({50, 300, 600, 900}), c = randn({4, kText}), past = randn({4, kPast, kD});
+  const torch::Tensor has_past = bools({1, 1, 0, 1});
+  torch::optim::Adam opt(m->parameters(), torch::optim::AdamOptions(2e-3));
+  double first = 0.0, last = 0.0;
+  for (int step = 0; step < 200; ++step) {
+    const torch::Tensor loss = torch::mse_loss(m->forward(x_t, t, c, past, has_past), x0);
+    if (step == 0) first = loss.item<double>();
+    last = loss.item<double>();
+    opt.zero_grad();
+    loss.backward();
+    opt.step();
+  }
+  EXPECT_LT(last, first / 10.0) << "loss " << first << " -> " << last;
+}
+
+}  // namespace
+}  // namespace pcmdm

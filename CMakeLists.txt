@@ -77,6 +77,8 @@ pcmdm_module(sampling TORCH DEPS util diffusion model)
 pcmdm_module(train TORCH DEPS util data diffusion model text render)
 pcmdm_module(eval TORCH DEPS util data model sampling text motion)
 pcmdm_module(serve TORCH DEPS util sampling io)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)  # libcpp-httplib-dev (a compiled library)
+target_link_libraries(pcmdm_serve PRIVATE PkgConfig::HTTPLIB)
 
 # Everything the binary links, also used by the end-to-end tests in tests/cli.
 add_library(pcmdm_cli INTERFACE)
@@ -119,6 +121,10 @@ endforeach()
 # The motion tests read the reference test vectors (.npy files) through io.
 if(TARGET test_motion)
   target_link_libraries(test_motion PRIVATE pcmdm_io)
+endif()
+# The serve tests talk to the server through cpp-httplib's client.
+if(TARGET test_serve)
+  target_link_libraries(test_serve PRIVATE PkgConfig::HTTPLIB)
 endif()
 # The diffusion tests read the reference schedules (.npy files) through io.
 if(TARGET test_diffusion)

@@ -1,9 +1,12 @@
 // Times the denoiser on the CPU (or a GPU): one forward pass of 6 sequences of 97 tokens (z_t,
 // 5 past frames, separator, 90 frames: one compositional step of 3 prompts with CFG), and one
-// training step of batch 32 (forward, backward, Adam). Prints one markdown table row per config.
+// training step of batch 32 (forward, backward, Adam). Prints one markdown table row per config:
+// the median wall time and the median process CPU time (all threads), which stays meaningful
+// when other jobs share the cores.
 //
 //   denoiser_forward [--threads N] [--blas-threads N] [--reps N] [--device cpu|cuda] CONFIG.json...
 #include <dlfcn.h>
+#include <time.h>
 
 #include <algorithm>
 #include <chrono>
@@ -24,18 +27,31 @@ void set_openblas_threads(int n) {
   if (auto set = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))) set(n);
 }
 
+double cpu_ms() {
+  timespec ts;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec / 1e6;
+}
+
+struct Timing {
+  double wall_ms, cpu_ms;
+};
+
 template <class F>
-double median_ms(int reps, torch::Device device, F&& f) {
+Timing median_ms(int reps, torch::Device device, F&& f) {
   f();  // warm-up
-  std::vector<double> ms;
+  std::vector<double> wall, cpu;
   for (int i = 0; i < reps; ++i) {
     const auto start = Clock::now();
+    const double cpu_start = cpu_ms();
     f();
     if (device.is_cuda()) torch::cuda::synchronize();
-    ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+    wall.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+    cpu.push_back(cpu_ms() - cpu_start);
   }
-  std::sort(ms.begin(), ms.end());
-  return ms[ms.size() / 2];
+  std::sort(wall.begin(), wall.end());
+  std::sort(cpu.begin(), cpu.end());
+  return {wall[wall.size() / 2], cpu[cpu.size() / 2]};
 }
 
 void bench(const std::string& path, int reps, torch::Device device) {
@@ -56,7 +72,7 @@ void bench(const std::string& path, int reps, torch::Device device) {
 
   model->eval();
   const auto [x6, t6, c6, p6] = inputs(6);
-  const double forward_ms = median_ms(reps, device, [&] {
+  const Timing forward = median_ms(reps, device, [&] {
     torch::NoGradGuard no_grad;
     model->forward(x6, t6, c6, p6);
   });
@@ -65,7 +81,7 @@ void bench(const std::string& path, int reps, torch::Device device) {
   const auto [x32, t32, c32, p32] = inputs(32);
   const torch::Tensor target = torch::randn_like(x32);
   torch::optim::Adam opt(model->parameters(), torch::optim::AdamOptions(1e-4));
-  const double train_ms = median_ms(std::max(3, reps / 4), device, [&] {
+  const Timing train = median_ms(std::max(3, reps / 4), device, [&] {
     const torch::Tensor loss = torch::mse_loss(model->forward(x32, t32, c32, p32), target);
     opt.zero_grad();
     loss.backward();
@@ -74,9 +90,9 @@ void bench(const std::string& path, int reps, torch::Device device) {
 
   int64_t params = 0;
   for (const auto& p : model->parameters()) params += p.numel();
-  std::printf("| %s | %d / %d / %d / %d heads | %.2f M | %.1f ms | %.2f s |\n", path.c_str(),
-              cfg.latent_dim, cfg.num_layers, cfg.ff_dim, cfg.num_heads, params / 1e6, forward_ms,
-              train_ms / 1000.0);
+  std::printf("| %s | %d / %d / %d | %.2f M | %.1f ms (cpu %.1f ms) | %.2f s (cpu %.2f s) |\n",
+              path.c_str(), cfg.latent_dim, cfg.num_layers, cfg.ff_dim, params / 1e6, forward.wall_ms,
+              forward.cpu_ms, train.wall_ms / 1000.0, train.cpu_ms / 1000.0);
   std::fflush(stdout);
 }
 

@@ -14,7 +14,7 @@
 
 #include "cli/command.h"
 #include "cli/device.h"
-#include "cli/threads.h"
+#include "train/cpu_threads.h"
 #include "diffusion/gaussian_diffusion.h"
 #include "model/denoiser.h"
 #include "sampling/compositional_sampler.h"
@@ -165,13 +165,13 @@ struct BenchArgs {
 void run_bench(const BenchArgs& a) {
   torch::InferenceMode inference;
   const torch::Device device = parse_device(a.device);
-  configure_threads();
+  const std::string threads = configure_cpu_threads();
   const double min_seconds = a.quick ? 0.5 : 2.0;
   const std::vector<int> step_counts = a.quick ? std::vector<int>{10} : std::vector<int>{50, 1000};
   const std::vector<std::string> prompts = {"walk forward", "wave right hand", "bow"};
   WordTokenizer tokenizer = WordTokenizer::build(prompts);
 
-  std::printf("pcmdm bench (%s, %d threads%s)\n\n", device.str().c_str(), torch::get_num_threads(),
+  std::printf("pcmdm bench (%s, %s%s)\n\n", device.str().c_str(), threads.c_str(),
               a.quick ? ", --quick" : "");
   std::printf("| model | sgemm GFLOP/s (1) | forward ms, 6 x 97 tokens | tokens/s | GFLOP/s | of (1) |\n");
   std::printf("|---|---|---|---|---|---|\n");

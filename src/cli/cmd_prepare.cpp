@@ -1,11 +1,14 @@
 // pcmdm prepare: raw data (Bandai BVH, BABEL + AMASS, a BVH folder) -> one .pcd dataset file.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 
 #include "cli/command.h"
 #include "data/dataset_file.h"
 #include "data/prepare.h"
+#include "util/atomic_file.h"
 #include "util/error.h"
 #include "util/interrupt.h"
 #include "util/progress.h"
@@ -22,6 +25,9 @@ struct PrepareArgs {
 void run_prepare(PrepareArgs& a) {
   check_input(a.out.size() > 4 && a.out.substr(a.out.size() - 4) == ".pcd", "--out",
               "the output must be a .pcd file, got '" + a.out + "'");
+  // Fail on an unwritable destination now, not after minutes of work.
+  const std::string parent = std::filesystem::path(a.out).parent_path().string();
+  if (!parent.empty()) make_directories(parent);
   install_interrupt_handler();
   const auto t0 = std::chrono::steady_clock::now();
   std::unique_ptr<Progress> progress;
@@ -35,7 +41,10 @@ void run_prepare(PrepareArgs& a) {
   save_dataset(a.out, ds);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (a.quiet) return;
-  for (const std::string& w : ds.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  const size_t shown = std::min<size_t>(ds.warnings.size(), 20);
+  for (size_t i = 0; i < shown; ++i) std::fprintf(stderr, "warning: %s\n", ds.warnings[i].c_str());
+  if (ds.warnings.size() > shown)
+    std::fprintf(stderr, "warning: ... and %zu more (all are listed in the .pcd metadata)\n", ds.warnings.size() - shown);
   std::printf("%s", format_summary(ds).c_str());
   std::printf("wrote %s in %.1f s\n", a.out.c_str(), seconds);
 }
@@ -67,3 +76,4 @@ void setup(CLI::App& app) {
 }  // namespace
 
 PCMDM_REGISTER_COMMAND(setup, 10);
+}  // namespace pcmdm::cli

@@ -132,8 +132,9 @@ BabelPlan plan_babel_sequence(const std::vector<BabelLabel>& labels, double fps,
     const BabelLabel& l = labels[k];
     if (is_pose_label(l.proc_label)) continue;
     Interval iv;
-    iv.first = std::max(0, int(std::floor(l.start_t * fps)));
-    iv.end = std::min(n_frames, int(std::floor(std::min(l.end_t * fps, 1e9))));
+    // Times are decimal seconds: 1.9 s * 30 fps is frame 57, though 1.9 * 30 < 57 in binary.
+    iv.first = std::max(0, int(std::floor(std::min(l.start_t * fps, 1e9) + 1e-6)));
+    iv.end = std::min(n_frames, int(std::floor(std::min(l.end_t * fps, 1e9) + 1e-6)));
     if (iv.end <= iv.first) continue;
     iv.transition = is_transition_label(l.proc_label);
     iv.texts.push_back(normalise_label(l.proc_label));

@@ -1,7 +1,8 @@
 #pragma once
 // BABEL frame labels -> single segments and segment pairs, as TEACH / PCMDM build them
 // (docs/DATA.md, DESIGN.md section 3):
-//   1. segments [floor(start_t * fps), min(floor(end_t * fps), T)) sorted by start (then end);
+//   1. segments [floor(start_t * fps), min(floor(end_t * fps), T)) sorted by start (then end)
+//      (floor with a 1e-6 frame tolerance, so decimal times land on the frame they name);
 //   2. t-pose / a-pose segments dropped;
 //   3. a pair (A, B) for every two segments where B overlaps or touches A's end
 //      (A.start < B.start <= A.end < B.end);

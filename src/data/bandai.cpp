@@ -118,7 +118,9 @@ Dataset prepare_bandai(const std::string& root, const PrepareOptions& opt) {
   for (size_t k = 0; k < chosen.size(); ++k) {
     const BandaiClip& c = clips[chosen[k]];
     try {
-      BvhClip bvh = read_bvh(c.bvh.string());
+      BvhReadOptions bvh_opt;
+      bvh_opt.collapse_moving_root = true;  // joint_Root carries the travel in a few ds1 clips
+      BvhClip bvh = read_bvh(c.bvh.string(), bvh_opt);
       if (!have_skeleton) {
         ds.skeleton = bvh.skeleton;
         ds.dim = feature_dim(ds.skeleton.n_joints());

@@ -100,6 +100,7 @@ Dataset prepare_bvh_folder(const std::string& root, const PrepareOptions& opt) {
     std::vector<std::string> texts;
   };
   std::vector<Item> items;
+  std::vector<std::string> unlabelled;
   for (const fs::path& f : files) {
     Item it{f, fs::relative(f, root, ec).replace_extension("").generic_string(), {}};
     if (!opt.labels.empty()) {
@@ -110,11 +111,17 @@ Dataset prepare_bvh_folder(const std::string& root, const PrepareOptions& opt) {
       it.texts = read_side_texts(txt);
     }
     if (it.texts.empty()) {
-      ds.warnings.push_back(it.name + ": skipped: no text (" +
-                            (opt.labels.empty() ? "no " + f.stem().string() + ".txt beside it" : "not in " + opt.labels) + ")");
+      unlabelled.push_back(it.name);
       continue;
     }
     items.push_back(std::move(it));
+  }
+  const std::string why = opt.labels.empty() ? "no <stem>.txt beside it" : "not in " + opt.labels;
+  if (unlabelled.size() <= 5) {
+    for (const std::string& name : unlabelled) ds.warnings.push_back(name + ": skipped: no text (" + why + ")");
+  } else {
+    ds.warnings.push_back(std::to_string(unlabelled.size()) + " files skipped without text (" + why + "), e.g. " +
+                          unlabelled[0] + ", " + unlabelled[1] + ", " + unlabelled[2]);
   }
   check_input(!items.empty(), root, "no BVH file has a text" + std::string(opt.labels.empty() ? " (<stem>.txt)" : ""));
   std::vector<SplitItem> split_items;

@@ -230,25 +230,52 @@ std::string serialize_dataset(const Dataset& ds) {
   return out;
 }
 
-Dataset parse_dataset(const std::string& bytes, const std::string& where) {
-  if (!little_endian()) fail_internal("the .pcd format is little-endian; big-endian hosts are not supported");
-  check_input(bytes.size() >= kHeaderBytes && std::memcmp(bytes.data(), kMagic, 8) == 0, where,
-              "not a pcmdm dataset file (bad magic); create one with `pcmdm prepare`");
-  uint32_t version = 0;
-  uint64_t json_size = 0;
-  std::memcpy(&version, bytes.data() + 8, 4);
-  std::memcpy(&json_size, bytes.data() + 16, 8);
-  check_input(version == kDatasetFormatVersion, where,
-              "dataset format version " + std::to_string(version) + ", this build reads version " +
-                  std::to_string(kDatasetFormatVersion) + "; re-run `pcmdm prepare`");
-  check_input(json_size <= bytes.size() - kHeaderBytes && bytes.size() - kHeaderBytes - json_size >= 8, where,
-              "truncated: metadata size exceeds the file size");
-  json meta;
-  try {
-    meta = json::parse(bytes.begin() + kHeaderBytes, bytes.begin() + kHeaderBytes + long(json_size));
-  } catch (const json::exception& e) {
-    fail_input(where, std::string("metadata is not valid JSON: ") + e.what());
+namespace {
+
+// Sequential reads from memory or a file, with the total size known up front.
+class ByteReader {
+ public:
+  virtual ~ByteReader() = default;
+  virtual uint64_t size() const = 0;
+  virtual void read(char* dst, size_t n) = 0;  // the caller has checked that n bytes remain
+};
+
+class MemoryReader : public ByteReader {
+ public:
+  explicit MemoryReader(const std::string& bytes) : bytes_(bytes) {}
+  uint64_t size() const override { return bytes_.size(); }
+  void read(char* dst, size_t n) override {
+    std::memcpy(dst, bytes_.data() + pos_, n);
+    pos_ += n;
   }
+
+ private:
+  const std::string& bytes_;
+  size_t pos_ = 0;
+};
+
+class FileReader : public ByteReader {
+ public:
+  FileReader(std::ifstream& in, uint64_t size, std::string where) : in_(in), size_(size), where_(std::move(where)) {}
+  uint64_t size() const override { return size_; }
+  void read(char* dst, size_t n) override {
+    if (!in_.read(dst, std::streamsize(n))) fail_input(where_, "read failed");
+  }
+
+ private:
+  std::ifstream& in_;
+  uint64_t size_;
+  std::string where_;
+};
+
+template <typename T>
+T read_value(ByteReader& in) {
+  T v;
+  in.read(reinterpret_cast<char*>(&v), sizeof v);
+  return v;
+}
+
+Dataset dataset_from_metadata(const json& meta, const std::string& where) {
   const Reader r(where);
   Dataset ds;
   ds.name = r.string(r.at(meta, "name", "meta"), "name");
@@ -272,38 +299,68 @@ Dataset parse_dataset(const std::string& bytes, const std::string& where) {
                           static_cast<int>(r.integer(r.at(sources[i], "n_frames", p), p + ".n_frames", 0, kMaxFramesPerSample * 100))});
   }
   ds.warnings = r.strings(r.at(meta, "warnings", "meta"), "warnings");
+  return ds;
+}
+
+Dataset read_dataset(ByteReader& in, const std::string& where) {
+  if (!little_endian()) fail_internal("the .pcd format is little-endian; big-endian hosts are not supported");
+  const uint64_t size = in.size();
+  char magic[8] = {};
+  if (size >= kHeaderBytes) in.read(magic, 8);
+  check_input(size >= kHeaderBytes && std::memcmp(magic, kMagic, 8) == 0, where,
+              "not a pcmdm dataset file (bad magic); create one with `pcmdm prepare`");
+  const uint32_t version = read_value<uint32_t>(in);
+  read_value<uint32_t>(in);  // reserved
+  const uint64_t json_size = read_value<uint64_t>(in);
+  check_input(version == kDatasetFormatVersion, where,
+              "dataset format version " + std::to_string(version) + ", this build reads version " +
+                  std::to_string(kDatasetFormatVersion) + "; re-run `pcmdm prepare`");
+  check_input(json_size <= size - kHeaderBytes && size - kHeaderBytes - json_size >= 8, where,
+              "truncated: metadata size exceeds the file size");
+  std::string text(size_t(json_size), '\0');
+  in.read(text.data(), text.size());
+  json meta;
+  try {
+    meta = json::parse(text);
+  } catch (const json::exception& e) {
+    fail_input(where, std::string("metadata is not valid JSON: ") + e.what());
+  }
+  Dataset ds = dataset_from_metadata(meta, where);
 
   // The float section must hold exactly mean, std and every sample's frames.
-  const size_t float_start = kHeaderBytes + json_size + 8;
-  uint64_t n_floats = 0;
-  std::memcpy(&n_floats, bytes.data() + kHeaderBytes + json_size, 8);
+  const uint64_t n_floats = read_value<uint64_t>(in);
   uint64_t expected = 2 * uint64_t(ds.dim);
   for (const auto* list : {&ds.clips, &ds.pairs})
     for (const Sample& s : *list) expected += uint64_t(s.n_frames()) * uint64_t(ds.dim);
   check_input(n_floats == expected, where,
               "float count " + std::to_string(n_floats) + " does not match the samples' frames (" +
                   std::to_string(expected) + ")");
-  const uint64_t remaining = bytes.size() - float_start;
+  const uint64_t remaining = size - (kHeaderBytes + json_size + 8);
   check_input(remaining / 4 >= n_floats, where,
               "truncated: expected " + std::to_string(n_floats * 4) + " bytes of features, found " + std::to_string(remaining));
   check_input(remaining == n_floats * 4, where, "trailing bytes after the features");
 
-  const char* p = bytes.data() + float_start;
   auto take = [&](std::vector<float>& v, size_t n, const std::string& what) {
     v.resize(n);
-    std::memcpy(v.data(), p, n * sizeof(float));
-    p += n * sizeof(float);
+    in.read(reinterpret_cast<char*>(v.data()), n * sizeof(float));
     for (float x : v)
       if (!std::isfinite(x)) fail_input(where, what + " holds a non-finite value");
   };
   take(ds.mean, size_t(ds.dim), "mean");
   take(ds.std, size_t(ds.dim), "std");
-  for (float s : ds.std) check_input(s > 0, where, "std holds a value <= 0");
+  for (float x : ds.std) check_input(x > 0, where, "std holds a value <= 0");
   for (size_t i = 0; i < ds.clips.size(); ++i)
     take(ds.clips[i].features, size_t(ds.clips[i].n_frames()) * ds.dim, "clips[" + std::to_string(i) + "]");
   for (size_t i = 0; i < ds.pairs.size(); ++i)
     take(ds.pairs[i].features, size_t(ds.pairs[i].n_frames()) * ds.dim, "pairs[" + std::to_string(i) + "]");
   return ds;
+}
+
+}  // namespace
+
+Dataset parse_dataset(const std::string& bytes, const std::string& where) {
+  MemoryReader in(bytes);
+  return read_dataset(in, where);
 }
 
 void save_dataset(const std::string& path, const Dataset& dataset) {
@@ -320,10 +377,9 @@ Dataset load_dataset(const std::string& path) {
   }
   const std::streamoff size = in.tellg();
   check_input(size >= 0, path, "cannot determine the file size");
-  std::string bytes(size_t(size), '\0');
   in.seekg(0);
-  if (!in.read(bytes.data(), size)) fail_input(path, "read failed");
-  return parse_dataset(bytes, path);
+  FileReader reader(in, uint64_t(size), path);  // features go straight into their vectors
+  return read_dataset(reader, path);
 }
 
 }  // namespace pcmdm

@@ -45,10 +45,10 @@ std::vector<PairCut> pair_cuts(int n_frames, int min_len, int max_len, uint64_t 
 }
 
 uint64_t stable_hash(const std::string& s) {
-  uint64_t h = 1469598103934665603ull;
+  uint64_t h = 0xcbf29ce484222325ull;  // FNV-1a 64 offset basis
   for (unsigned char c : s) {
     h ^= c;
-    h *= 1099511628211ull;
+    h *= 0x100000001b3ull;  // FNV prime
   }
   return h;
 }

@@ -53,7 +53,6 @@ struct JointDecl {
   Vec3 end_site{0, 0, 0};
   bool has_end_site = false;
   std::vector<Channel> channels;
-  int first_channel = 0;  // index of its first value on a frame line
   int line = 0;
 };
 
@@ -373,14 +372,12 @@ bool blank(std::string_view line) {
   return std::all_of(line.begin(), line.end(), [](char c) { return is_space(c); });
 }
 
-// Drops a static root (zero position and rotation on every frame) with exactly one child joint.
-bool root_is_static(const std::vector<JointDecl>& joints, const std::vector<bool>& root_moves) {
+// A static root (zero position and rotation on every frame) can be dropped when it has exactly
+// one child joint (and no End Site): that child becomes the root.
+bool has_one_child_joint(const JointDecl& root, const std::vector<JointDecl>& joints) {
   int children = 0;
   for (const JointDecl& j : joints) children += j.parent == 0;
-  if (children != 1 || joints[0].has_end_site) return false;
-  for (bool m : root_moves)
-    if (m) return false;
-  return true;
+  return children == 1 && !root.has_end_site;
 }
 
 }  // namespace
@@ -399,7 +396,6 @@ BvhClip parse_bvh(const std::string& text, const std::string& where, const BvhRe
   std::vector<RotationLayout> rot(joints.size());
   std::vector<PositionLayout> pos(joints.size());
   for (size_t j = 0; j < joints.size(); ++j) {
-    joints[j].first_channel = static_cast<int>(n_values);
     for (const Channel& c : joints[j].channels) {
       if (c.rotation) {
         rot[j].value_index.push_back(static_cast<int>(n_values));
@@ -418,10 +414,9 @@ BvhClip parse_bvh(const std::string& text, const std::string& where, const BvhRe
     fail_input(where, std::to_string(header.frames) + " frames x " + std::to_string(J) +
                           " joints is more than a file of " + std::to_string(text.size()) + " bytes can hold");
   std::vector<Mat3> rotations;
-  std::vector<Vec3> root0_positions, root1_positions;  // joint 0's and (for collapsing) joint 1's
+  std::vector<Vec3> root_positions, child_positions;  // joint 0's, and joint 1's in case joint 0 is dropped
   std::vector<Vec3> first_positions(J);
-  std::vector<bool> root_moves(1, false);
-  const int only_child = J > 1 ? 1 : -1;  // a root with one child: that child is joint 1
+  bool root_moves = false;
 
   std::vector<double> values;
   std::string_view line;
@@ -436,20 +431,19 @@ BvhClip parse_bvh(const std::string& text, const std::string& where, const BvhRe
       rotations.push_back(rot[j].from_values(values));
       if (frame == 0) first_positions[j] = pos[j].from_values(values, joints[j].offset);
     }
-    Vec3 p0 = pos[0].from_values(values, joints[0].offset);
-    root0_positions.push_back(p0);
-    for (int k = 0; k < 3; ++k)
-      if (std::abs(p0[k]) > kStaticEps) root_moves[0] = true;
-    for (int idx : rot[0].value_index)
-      if (std::abs(values[idx]) > kStaticEps) root_moves[0] = true;
-    if (only_child > 0) root1_positions.push_back(pos[1].from_values(values, joints[1].offset));
+    const Vec3 p0 = pos[0].from_values(values, joints[0].offset);
+    root_positions.push_back(p0);
+    for (int k = 0; k < 3; ++k) root_moves |= std::abs(p0[k]) > kStaticEps;
+    for (int idx : rot[0].value_index) root_moves |= std::abs(values[idx]) > kStaticEps;
+    if (J > 1) child_positions.push_back(pos[1].from_values(values, joints[1].offset));
     ++frame;
   }
   if (frame != header.frames)
     fail_input(where, "truncated: Frames declares " + std::to_string(header.frames) + " frames, file has " +
                           std::to_string(frame));
 
-  const bool collapse = opt.collapse_static_root && J > 1 && root_is_static(joints, root_moves);
+  const bool collapse = ((opt.collapse_static_root && !root_moves) || opt.collapse_moving_root) &&
+                        has_one_child_joint(joints[0], joints);
   const int first = collapse ? 1 : 0;
 
   BvhClip clip;
@@ -472,12 +466,16 @@ BvhClip parse_bvh(const std::string& text, const std::string& where, const BvhRe
   m.n_joints = J - first;
   if (!collapse) {
     m.rotations = std::move(rotations);
-    m.root_positions = std::move(root0_positions);
-  } else {
+    m.root_positions = std::move(root_positions);
+  } else {  // joint 1, the root's only child, becomes the root: compose the two transforms
     m.rotations.reserve(size_t(frame) * m.n_joints);
-    for (int64_t f = 0; f < frame; ++f)
-      m.rotations.insert(m.rotations.end(), rotations.begin() + f * J + 1, rotations.begin() + (f + 1) * J);
-    m.root_positions = std::move(root1_positions);
+    m.root_positions.resize(size_t(frame));
+    for (int64_t f = 0; f < frame; ++f) {
+      const Mat3& r_root = rotations[size_t(f) * J];
+      m.root_positions[f] = add(root_positions[f], apply(r_root, child_positions[f]));
+      m.rotations.push_back(matmul(r_root, rotations[size_t(f) * J + 1]));
+      m.rotations.insert(m.rotations.end(), rotations.begin() + f * J + 2, rotations.begin() + (f + 1) * J);
+    }
   }
   return clip;
 }
@@ -555,8 +553,10 @@ std::string format_bvh(const Skeleton& skeleton, const Motion& motion, const std
     }
     const std::string ind(size_t(depth[j]), '\t');
     out += ind + (j == 0 ? "ROOT " : "JOINT ") + skeleton.names[j] + "\n" + ind + "{\n";
+    // The root's position channels give its position outright; an OFFSET of 0 keeps readers that
+    // add OFFSET + channels (some do) in agreement with those that replace it (Blender).
     out += ind + "\tOFFSET";
-    append_vec(out, skeleton.offsets[j]);
+    append_vec(out, j == 0 ? Vec3{0, 0, 0} : skeleton.offsets[j]);
     out += "\n" + ind + "\tCHANNELS " + (j == 0 ? "6 Xposition Yposition Zposition " : "3 ") + rot_channels + "\n";
     if (children[j].empty()) {  // every leaf gets an End Site: some importers require one
       out += ind + "\tEnd Site\n" + ind + "\t{\n" + ind + "\t\tOFFSET";

@@ -24,7 +24,9 @@ struct Animation::Plan {
   bool follow = false;
   std::vector<int> frames;  // source frame of each shown frame
   CameraTrack track;
-  Image fixed_background;   // sky + ground when the camera does not move
+  Image sky;
+  std::unique_ptr<FloorView> floor;  // the cameras only move along the ground: rays cast once
+  Image fixed_background;            // sky + ground when the camera does not move
   std::vector<Color> path_colors;
 
   GroundRegion ground(int i) const {
@@ -35,14 +37,15 @@ struct Animation::Plan {
     return {view.floor, (lo_x + hi_x) / 2, (lo_z + hi_z) / 2, std::hypot(hi_x - lo_x, hi_z - lo_z) / 2 + 1.8};
   }
   Image background(int i) const {
-    Image img(size, size);
-    draw_sky(img, style);
-    if (opt.ground) draw_ground(img, track.cameras[i], ground(i), style);
+    Image img = sky;
+    if (floor) floor->draw(img, track.cameras[i], ground(i));
     return img;
   }
 };
 
 int default_gif_frame_step(double fps) { return std::max(1, int(std::ceil(fps / 30.0 - 1e-9))); }
+
+bool camera_follows(const RenderInput& in) { return path_is_long(make_motion_view(in)); }
 
 Animation::Animation(const RenderInput& in, const RenderOptions& opt, int size, int frame_step) {
   in.validate("render");
@@ -56,6 +59,9 @@ Animation::Animation(const RenderInput& in, const RenderOptions& opt, int size, 
   for (int t = 0; t < in.n_frames; t += p->step) p->frames.push_back(t);
   const double top = opt.labels ? 30 : 0, bottom = opt.labels ? 30 : 0;
   p->track = plan_cameras(in, p->view, p->frames, p->follow, 2.0, 0, top, size, size - bottom, 8);
+  p->sky = Image(size, size);
+  draw_sky(p->sky, p->style);
+  if (opt.ground) p->floor = std::make_unique<FloorView>(p->track.cameras[0], p->view.floor, size, size, p->style);
   if (!p->follow) p->fixed_background = p->background(0);
   for (int t = 0; t < in.n_frames; ++t)
     p->path_colors.push_back(mix(segment_color(in.segment_of(t)), p->style.ground, 0.5f));

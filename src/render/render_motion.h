@@ -23,7 +23,7 @@ struct RenderOptions {
   int strip_panels = 10;    // frames in the strip (fewer if the motion is shorter); 0: no strip
   int strip_columns = 5;
   int gif_size = 320;       // motion.gif is gif_size x gif_size
-  int gif_frame_step = 0;   // 0: every frame up to 30 fps, every 2nd up to 60, ...
+  int gif_frame_step = 0;   // 0: every frame up to 30 fps, every 2nd up to 60, ...; x2 when following
   int video_size = 640;     // motion.mp4 (even)
   bool ground = true;       // false: plain background (used by tests)
   bool labels = true;       // false: no text, legend, timeline (used by tests)
@@ -52,6 +52,9 @@ class Animation {
 };
 
 int default_gif_frame_step(double fps);
+// Whether the animation's camera follows the root (a long path). Then every picture changes
+// entirely, so the GIF shows every other frame by default to stay small.
+bool camera_follows(const RenderInput& in);
 
 void write_still_png(const std::string& path, const RenderInput& in, const RenderOptions& opt);
 void write_gif(const std::string& path, const RenderInput& in, const RenderOptions& opt);

@@ -29,43 +29,70 @@ static bool hit_floor(const Camera& cam, double u, double v, double floor, P3* h
   return true;
 }
 
-// Coverage of a pixel with ground footprint `fp` by grid lines across coordinate `x`.
-static double grid_coverage(double x, double fp, const SceneStyle& s) {
-  double dist = std::abs(x / s.grid_spacing - std::round(x / s.grid_spacing)) * s.grid_spacing;
-  double w = std::max(s.grid_line_width, fp);  // at least one pixel wide ...
-  double c = std::clamp((w / 2 + fp / 2 - dist) / fp, 0.0, 1.0) * std::min(1.0, s.grid_line_width / fp * 1.6);
-  return c * (1 - smoothstep(0.12, 0.35, fp / s.grid_spacing));  // ... fading out before moire
+// Grid line coverage of a pixel whose footprint on the floor is `fp` across the lines: the
+// overlap of a line (at least one pixel wide) with the pixel, weakened when the true line is
+// thinner than the pixel and faded out before lines crowd into moire.
+static void grid_terms(double fp, const SceneStyle& s, float* reach, float* inv_fp, float* strength) {
+  const double w = std::max(s.grid_line_width, fp);
+  *reach = float(w / 2 + fp / 2);
+  *inv_fp = float(1 / fp);
+  *strength = float(std::min(1.0, s.grid_line_width / fp * 1.6) * (1 - smoothstep(0.12, 0.35, fp / s.grid_spacing)));
 }
 
-void draw_ground(Image& img, const Camera& cam, const GroundRegion& g, const SceneStyle& s) {
+static float grid_coverage(double x, float reach, float inv_fp, float strength, double spacing) {
+  if (strength <= 0) return 0;
+  const double q = x / spacing;
+  const double dist = std::abs(q - std::floor(q + 0.5)) * spacing;
+  return std::clamp(float((reach - dist) * inv_fp), 0.f, 1.f) * strength;
+}
+
+FloorView::FloorView(const Camera& cam, double floor, int width, int height, const SceneStyle& style)
+    : style_(style) {
   // Floor hits of the pixel centres of two rows (and one column past the edge), so that each
   // pixel's footprint comes from its right and lower neighbours without casting extra rays.
-  const int w = img.width;
+  const int w = width;
   std::vector<P3> row(w + 1), below(w + 1);
   std::vector<char> hit_row(w + 1), hit_below(w + 1);
   auto cast_row = [&](double v, std::vector<P3>& hits, std::vector<char>& ok) {
-    for (int u = 0; u <= w; ++u) ok[u] = hit_floor(cam, u + 0.5, v, g.height, &hits[u]);
+    for (int u = 0; u <= w; ++u) ok[u] = hit_floor(cam, u + 0.5, v, floor, &hits[u]);
   };
   cast_row(0.5, row, hit_row);
-  for (int v = 0; v < img.height; ++v) {
+  for (int v = 0; v < height; ++v) {
     cast_row(v + 1.5, below, hit_below);
     for (int u = 0; u < w; ++u) {
       if (!hit_row[u]) continue;
       const P3& p = row[u];
-      const double dx = p[0] - g.centre_x, dz = p[2] - g.centre_z;
-      const double alpha = 1 - smoothstep(0.6 * g.radius, g.radius, std::sqrt(dx * dx + dz * dz));
-      if (alpha <= 0) continue;
-      double fx = 1e9, fz = 1e9;  // ground footprint of the pixel along x and z
+      double fx = 1e9, fz = 1e9;
       if (hit_row[u + 1] && hit_below[u]) {
         fx = std::abs(row[u + 1][0] - p[0]) + std::abs(below[u][0] - p[0]);
         fz = std::abs(row[u + 1][2] - p[2]) + std::abs(below[u][2] - p[2]);
       }
-      double line = std::max(grid_coverage(p[0], std::max(fx, 1e-6), s), grid_coverage(p[2], std::max(fz, 1e-6), s));
-      img.blend(u, v, mix(s.ground, s.grid, float(line)), float(alpha));
+      Pixel px{u, v, float(p[0] - cam.eye[0]), float(p[2] - cam.eye[2]), 0, 0, 0, 0, 0, 0};
+      grid_terms(std::max(fx, 1e-6), style, &px.reach_x, &px.inv_fp_x, &px.strength_x);
+      grid_terms(std::max(fz, 1e-6), style, &px.reach_z, &px.inv_fp_z, &px.strength_z);
+      pixels_.push_back(px);
     }
     std::swap(row, below);
     std::swap(hit_row, hit_below);
   }
+}
+
+void FloorView::draw(Image& img, const Camera& cam, const GroundRegion& g) const {
+  for (const Pixel& px : pixels_) {
+    if (!img.contains(px.x, px.y)) continue;
+    const double x = cam.eye[0] + px.off_x, z = cam.eye[2] + px.off_z;
+    const double dx = x - g.centre_x, dz = z - g.centre_z;
+    const double alpha = 1 - smoothstep(0.6 * g.radius, g.radius, std::sqrt(dx * dx + dz * dz));
+    if (alpha <= 0) continue;
+    const double sp = style_.grid_spacing;
+    const float line = std::max(grid_coverage(x, px.reach_x, px.inv_fp_x, px.strength_x, sp),
+                                grid_coverage(z, px.reach_z, px.inv_fp_z, px.strength_z, sp));
+    img.blend(px.x, px.y, mix(style_.ground, style_.grid, line), float(alpha));
+  }
+}
+
+void draw_ground(Image& img, const Camera& cam, const GroundRegion& g, const SceneStyle& s) {
+  FloorView(cam, g.height, img.width, img.height, s).draw(img, cam, g);
 }
 
 void draw_contact_shadow(Image& img, const Camera& cam, const P3& centre, double floor, double radius,

@@ -35,6 +35,26 @@ Color segment_color(int segment);
 
 void draw_sky(Image& img, const SceneStyle& style);
 void draw_ground(Image& img, const Camera& cam, const GroundRegion& ground, const SceneStyle& style);
+
+// The floor seen by cameras that differ only by a move along the ground (a fixed camera, or one
+// following the root): the rays are cast once, and each frame only evaluates the grid and the
+// fade at the same hit points shifted by the camera's move.
+class FloorView {
+ public:
+  FloorView(const Camera& cam, double floor, int width, int height, const SceneStyle& style);
+  void draw(Image& img, const Camera& cam, const GroundRegion& ground) const;
+
+ private:
+  struct Pixel {
+    int x, y;
+    float off_x, off_z;  // hit point minus the camera's eye, on the floor
+    // Grid lines across x and z: half reach (line + footprint) / footprint, 1 / footprint, and
+    // the strength (thin lines fade with their footprint, and out entirely before moire).
+    float reach_x, inv_fp_x, strength_x, reach_z, inv_fp_z, strength_z;
+  };
+  std::vector<Pixel> pixels_;
+  SceneStyle style_;
+};
 void draw_contact_shadow(Image& img, const Camera& cam, const P3& centre, double floor, double radius,
                          float strength);
 void draw_ground_path(Image& img, const Camera& cam, const std::vector<P3>& points, double floor,

@@ -31,7 +31,7 @@ std::vector<SegmentLabel> segments_or_whole(const RenderInput& in) {
 }
 
 // Legend rows: a colour swatch, the prompt and its time span; two columns past 5 segments.
-int legend_height(const RenderInput& in, int width, bool labels) {
+int legend_height(const RenderInput& in, bool labels) {
   if (!labels) return 0;
   const int n = int(segments_or_whole(in).size()), cols = n > 5 ? 2 : 1;
   const int rows = (n + cols - 1) / cols;
@@ -123,7 +123,7 @@ Image render_overview(const RenderInput& in, const RenderOptions& opt) {
     if (opt.ground) draw_contact_shadow(scene, cam, in.joint(t, 0), view.floor, 0.3, 0.12f);
     draw_figure(scene, cam, frame_joints(in, t), view.skeleton, fig);
   }
-  const int legend_h = legend_height(in, w, opt.labels);
+  const int legend_h = legend_height(in, opt.labels);
   Image img(w, legend_h + scene_h, kPaper);
   paste(img, scene, 0, legend_h);
   if (opt.labels) draw_legend(img, in);
@@ -144,15 +144,16 @@ Image render_strip(const RenderInput& in, const RenderOptions& opt) {
   const CameraTrack track = plan_cameras(in, view, frames, true, 0, 0, top, pw, ph - bottom, 8);
 
   Image img(opt.image_width, rows * ph, kPaper);
+  Image sky(pw, ph);
+  draw_sky(sky, style);
+  const FloorView floor(track.cameras[0], view.floor, pw, ph, style);  // panels differ by a move only
   for (int i = 0; i < n; ++i) {
     const int t = frames[i], seg = in.segment_of(t);
     const Color c = segment_color(seg);
     const Camera& cam = track.cameras[i];
-    Image panel(pw, ph);
-    draw_sky(panel, style);
+    Image panel = sky;
     if (opt.ground) {
-      GroundRegion g{view.floor, track.targets[i][0], track.targets[i][2], 1.8};
-      draw_ground(panel, cam, g, style);
+      floor.draw(panel, cam, {view.floor, track.targets[i][0], track.targets[i][2], 1.8});
       draw_contact_shadow(panel, cam, in.joint(t, 0), view.floor, 0.3, 0.2f);
     }
     FigureStyle fig;

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <sstream>
 
 #define STB_TRUETYPE_IMPLEMENTATION
@@ -84,6 +85,7 @@ class TrueTypeFont {
     return (adv + kern) * scale(size_px);
   }
   const Glyph& glyph(char32_t c, double size_px) {
+    std::lock_guard<std::mutex> lock(mutex_);  // renders may run on several threads (serve)
     auto key = std::make_pair(int(std::lround(size_px * 4)), c);
     auto it = cache_.find(key);
     if (it != cache_.end()) return it->second;
@@ -100,21 +102,25 @@ class TrueTypeFont {
  private:
   std::string bytes_;
   stbtt_fontinfo info_{};
-  std::map<std::pair<int, char32_t>, Glyph> cache_;
+  std::map<std::pair<int, char32_t>, Glyph> cache_;  // node-based: references stay valid
+  std::mutex mutex_;
+};
+
+struct Fonts {
+  std::unique_ptr<TrueTypeFont> regular, bold;
+  Fonts() {
+    const std::string dir = "/usr/share/fonts/truetype/dejavu/";
+    const char* env = std::getenv("PCMDM_FONT");
+    if (env && std::string(env) == "builtin") return;  // the stroke font, e.g. to test it
+    if (env && *env) regular = TrueTypeFont::load(env);
+    if (!regular) regular = TrueTypeFont::load(dir + "DejaVuSans.ttf");
+    if (!(env && *env)) bold = TrueTypeFont::load(dir + "DejaVuSans-Bold.ttf");
+  }
 };
 
 TrueTypeFont* font(bool bold) {
-  static std::unique_ptr<TrueTypeFont> fonts[2] = {nullptr, nullptr};
-  static bool loaded = false;
-  if (!loaded) {
-    loaded = true;
-    const std::string dir = "/usr/share/fonts/truetype/dejavu/";
-    const char* env = std::getenv("PCMDM_FONT");
-    if (env && *env) fonts[0] = TrueTypeFont::load(env);
-    if (!fonts[0]) fonts[0] = TrueTypeFont::load(dir + "DejaVuSans.ttf");
-    fonts[1] = env && *env ? nullptr : TrueTypeFont::load(dir + "DejaVuSans-Bold.ttf");
-  }
-  return fonts[bold && fonts[1] ? 1 : 0].get();
+  static const Fonts fonts;  // loaded once, thread-safe
+  return bold && fonts.bold ? fonts.bold.get() : fonts.regular.get();
 }
 
 // stb_easy_font draws a 12-unit-high line out of rectangles; we scale it to size_px.

@@ -1,8 +1,9 @@
 #pragma once
 // Text labels. Glyphs come from a TrueType font (DejaVu Sans, Debian's fonts-dejavu-core,
 // rasterised by stb_truetype from libstb-dev) so small labels stay readable; $PCMDM_FONT picks
-// another .ttf. When no font file is found the labels fall back to stb_easy_font's built-in
-// stroke font (ASCII only, blockier), so rendering never fails for want of a font.
+// another .ttf ("builtin": the fallback below). When no font file is found the labels fall back
+// to stb_easy_font's built-in stroke font (ASCII only, blockier), so rendering never fails for
+// want of a font.
 #include <string>
 #include <vector>
 

@@ -41,7 +41,7 @@ Mp4Writer::Mp4Writer(const std::string& path, int width, int height, double fps)
   if (width % 2 || height % 2) fail_internal("Mp4Writer: width and height must be even");
   std::ostringstream cmd;
   cmd << shell_quote(ffmpeg) << " -loglevel error -nostdin -y -f rawvideo -pix_fmt rgb24 -s " << width << "x"
-      << height << " -r " << fps << " -i - -c:v libx264 -pix_fmt yuv420p -crf 20 -movflags +faststart -f mp4 "
+      << height << " -r " << fps << " -i - -c:v libx264 -preset veryfast -pix_fmt yuv420p -crf 20 -movflags +faststart -f mp4 "
       << shell_quote(tmp_);
   std::signal(SIGPIPE, SIG_IGN);  // an ffmpeg that dies must give a write error, not kill us
   pipe_ = ::popen(cmd.str().c_str(), "w");

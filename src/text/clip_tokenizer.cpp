@@ -1,8 +1,10 @@
 #include "text/clip_tokenizer.h"
 
-#include <locale.h>
 #include <wctype.h>
 #include <zlib.h>
+#ifndef _WIN32
+#include <locale.h>
+#endif
 
 #include <algorithm>
 #include <climits>
@@ -75,10 +77,17 @@ std::string encode_utf8(const std::vector<char32_t>& cps, size_t begin, size_t e
 
 // ---- Unicode classes (Python's \s, \p{L}, \p{N}); non-ASCII letters via the C.UTF-8 locale ----
 
+#ifndef _WIN32
 locale_t utf8_locale() {
   static locale_t loc = newlocale(LC_CTYPE_MASK, "C.UTF-8", locale_t(0));
   return loc;
 }
+bool wide_is_alpha(char32_t c) { return utf8_locale() ? iswalpha_l(wint_t(c), utf8_locale()) != 0 : true; }
+char32_t wide_to_lower(char32_t c) { return utf8_locale() ? char32_t(towlower_l(wint_t(c), utf8_locale())) : c; }
+#else  // the C runtime's wide classes are Unicode there
+bool wide_is_alpha(char32_t c) { return c > 0xffff || iswalpha(wint_t(c)) != 0; }
+char32_t wide_to_lower(char32_t c) { return c > 0xffff ? c : char32_t(towlower(wint_t(c))); }
+#endif
 
 bool is_space(char32_t c) {
   return (c >= 0x09 && c <= 0x0d) || (c >= 0x1c && c <= 0x20) || c == 0x85 || c == 0xa0 || c == 0x1680 ||
@@ -99,14 +108,12 @@ bool is_number(char32_t c) {
 bool is_letter(char32_t c) {
   if (c < 0x80) return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z');
   if (is_number(c) || is_space(c)) return false;
-  locale_t loc = utf8_locale();
-  return loc ? iswalpha_l(wint_t(c), loc) != 0 : true;
+  return wide_is_alpha(c);
 }
 
 char32_t to_lower(char32_t c) {
   if (c < 0x80) return (c >= 'A' && c <= 'Z') ? c - 'A' + 'a' : c;
-  locale_t loc = utf8_locale();
-  return loc ? char32_t(towlower_l(wint_t(c), loc)) : c;
+  return wide_to_lower(c);
 }
 
 // ---- cleaning ----------------------------------------------------------------------------

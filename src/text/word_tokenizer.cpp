@@ -51,9 +51,8 @@ std::vector<std::string> WordTokenizer::split_words(const std::string& text) {
 WordTokenizer WordTokenizer::build(const std::vector<std::string>& texts, int max_words) {
   std::set<std::string> vocabulary;
   for (const auto& t : texts) {
-    const auto words = split_words(t);
-    max_words = std::max(max_words, int(words.size()));
-    vocabulary.insert(words.begin(), words.end());
+    for (const auto& w : split_words(t)) vocabulary.insert(w);
+    max_words = std::max(max_words, int(split_words(t).size()));
   }
   return WordTokenizer(std::vector<std::string>(vocabulary.begin(), vocabulary.end()), max_words);
 }

@@ -3,6 +3,7 @@
 #include <dlfcn.h>
 #include <torch/torch.h>
 
+#include <cstdlib>
 #include <thread>
 
 #include "util/error.h"
@@ -22,7 +23,9 @@ bool set_openblas_threads(int n) {
 }  // namespace
 
 std::string configure_cpu_threads(CpuThreadPolicy policy, int threads) {
-  const int cores = threads > 0 ? threads : std::max(1u, std::thread::hardware_concurrency());
+  int cores = threads > 0 ? threads : int(std::max(1u, std::thread::hardware_concurrency()));
+  if (const char* env = std::getenv("PCMDM_THREADS"); env != nullptr && threads <= 0 && std::atoi(env) > 0)
+    cores = std::atoi(env);
   if (policy == CpuThreadPolicy::Stock)
     return "torch threads " + std::to_string(torch::get_num_threads()) + ", OpenBLAS threads as started";
   const int torch_threads = policy == CpuThreadPolicy::TorchOwnsCores ? cores : 1;

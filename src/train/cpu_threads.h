@@ -12,7 +12,7 @@ enum class CpuThreadPolicy {
   Stock,           // leave both as the libraries start
 };
 
-// Applies the policy (threads = 0: the machine's core count). Returns a line describing what was
+// Applies the policy (threads = 0: $PCMDM_THREADS, else the machine's core count). Returns a line describing what was
 // set, e.g. "torch threads 2, OpenBLAS threads 1". OpenBLAS is reached through dlsym, so builds
 // against another BLAS still work (the BLAS part is then skipped).
 std::string configure_cpu_threads(CpuThreadPolicy policy = CpuThreadPolicy::TorchOwnsCores, int threads = 0);

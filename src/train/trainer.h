@@ -23,6 +23,7 @@
 #include "train/checkpoint.h"
 #include "train/loss_log.h"
 #include "train/train_config.h"
+#include "train/training_objective.h"
 #include "train/training_set.h"
 
 namespace pcmdm {

@@ -67,7 +67,7 @@ TEST(RPrecision, IncompleteLastPoolIsLeftOut) {
   torch::manual_seed(6);
   torch::Tensor m = torch::randn({70, 4});
   torch::Tensor t = m.clone();
-  t.slice(0, 64, 70) += 100.0;  // rows 64..69 would all miss
+  t.slice(0, 64, 70).add_(100.0);  // rows 64..69 would all miss
   EXPECT_DOUBLE_EQ(r_precision(m, t, 32, 1)[0], 1.0);
 }
 
@@ -92,7 +92,7 @@ TEST(MultimodalDist, IsMeanRowDistance) {
 
 TEST(Diversity, TwoClustersGiveHalfTheirDistanceAndIsSeeded) {
   torch::Tensor e = torch::zeros({4000, 1}, torch::kFloat64);
-  e.slice(0, 0, 2000) += 3.0;  // a random pair falls in different clusters half of the time
+  e.slice(0, 0, 2000).add_(3.0);  // a random pair falls in different clusters half of the time
   EXPECT_NEAR(diversity(e, 4000, 7), 1.5, 0.12);
   EXPECT_DOUBLE_EQ(diversity(e, 300, 8), diversity(e, 300, 8));
   EXPECT_NE(diversity(e, 300, 8), diversity(e, 300, 9));

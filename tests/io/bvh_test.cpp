@@ -216,6 +216,52 @@ Frame Time: 0.0333333
   EXPECT_EQ(parse(moving).skeleton.n_joints(), 3);
 }
 
+TEST(Bvh, MovingRootCollapsesIntoItsChildWhenAsked) {
+  const std::string text = R"(HIERARCHY
+ROOT joint_Root
+{
+  OFFSET 0 0 0
+  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation
+  JOINT Hips
+  {
+    OFFSET 0 0 0
+    CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation
+    JOINT Spine
+    {
+      OFFSET 0 10 0
+      CHANNELS 3 Zrotation Xrotation Yrotation
+    }
+  }
+}
+MOTION
+Frames: 2
+Frame Time: 0.0333333
+0 0 10 0 0 0 2 94 -8 0 0 0 0 0 0
+0 0 20 0 0 90 1 90 0 90 0 0 0 0 0
+)";
+  const BvhClip kept = parse(text);
+  EXPECT_EQ(kept.skeleton.n_joints(), 3);
+  BvhReadOptions opt;
+  opt.collapse_moving_root = true;
+  const BvhClip c = parse(text, opt);
+  ASSERT_EQ(c.skeleton.n_joints(), 2);
+  EXPECT_EQ(c.skeleton.names[0], "Hips");
+  // Frame 0: the root only translates: (0,0,10) + (2,94,-8).
+  EXPECT_EQ(c.motion.root_positions[0], (Vec3{2, 94, 2}));
+  // Frame 1: the root turns R_y(90) (x -> -z) and sits at (0,0,20); Hips at (1,90,0) locally
+  // lands at (0, 90, 19), and its orientation is R_y(90) R_z(90).
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(c.motion.root_positions[1][k], (Vec3{0, 90, 19})[k], 1e-12);
+  expect_matrix(c.motion.rotation(1, 0), matmul(Mat3{0, 0, 1, 0, 1, 0, -1, 0, 0}, Mat3{0, -1, 0, 1, 0, 0, 0, 0, 1}), 1e-12);
+  // Kept, Hips' moving position channels are not representable (its offset is its first frame's
+  // position), so the two skeletons agree on frame 0 only.
+  const auto a = forward_kinematics(kept.skeleton, kept.motion), b = forward_kinematics(c.skeleton, c.motion);
+  for (int j = 0; j < 2; ++j)
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(b[size_t(j)][k], a[size_t(j) + 1][k], 1e-9);
+  // Spine on frame 1: (0, 10, 0) from Hips, turned by R_z(90) to (-10, 0, 0), then R_y(90) to (0, 0, 10).
+  const Vec3 spine = sub(b[3], b[2]);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(spine[k], (Vec3{0, 0, 10})[k], 1e-9);
+}
+
 std::string bandai_clip_path() {
   const std::string shared = testing::shared_dir();
   if (shared.empty()) return "";

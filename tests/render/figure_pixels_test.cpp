@@ -67,6 +67,31 @@ TEST(FigurePixels, SinglePoseCoversItsProjectedJointsAndLeavesBackgroundElsewher
   EXPECT_LT(colour_distance(frame, int(px[0].x), int(px[0].y), segment_color(0)), 6);
 }
 
+TEST(FigurePixels, UnknownSkeletonDrawsJointsButNoBones) {
+  RenderInput in;
+  in.n_frames = 1, in.n_joints = 3;  // no parents and no known skeleton with 3 joints
+  in.joints = {0, 0, 0, 1, 1, 0, 2, 0, 0};
+  Animation anim(in, bare(), 200, 1);
+  Image frame = anim.frame(0), sky(200, 200);
+  draw_sky(sky, SceneStyle{});
+  Vec2 a = anim.camera(0).project(in.joint(0, 0)), b = anim.camera(0).project(in.joint(0, 1));
+  EXPECT_FALSE(same_pixel(frame, sky, int(a.x), int(a.y)));
+  EXPECT_FALSE(same_pixel(frame, sky, int(b.x), int(b.y)));
+  const int mx = int((a.x + b.x) / 2), my = int((a.y + b.y) / 2);
+  EXPECT_TRUE(same_pixel(frame, sky, mx, my)) << "a bone was drawn between unrelated joints";
+}
+
+TEST(FigurePixels, OneFrameMotionRendersEveryOutput) {
+  RenderInput in = testing::plus_figure(1, 0.0);
+  RenderOptions opt;
+  opt.image_width = 300;
+  Image still = render_still(in, opt);
+  EXPECT_EQ(still.width, 300);
+  Animation anim(in, opt, 64, 1);
+  EXPECT_EQ(anim.n_frames(), 1);
+  EXPECT_EQ(anim.gif_delays(), (std::vector<int>{3}));
+}
+
 // Every joint of every frame, seen by that frame's camera, lands inside the picture.
 void expect_all_joints_in_view(const RenderInput& in, const Animation& anim, int size) {
   double lo_y = 1e9, hi_y = -1e9;
@@ -98,13 +123,13 @@ TEST(FigurePixels, FollowingCameraKeepsALongWalkInViewAndMovesSmoothly) {
     EXPECT_LE(std::abs(anim.camera(i).eye[0] - anim.camera(i - 1).eye[0]), 0.04 + 1e-5);  // float32 joints
 }
 
-Color dominant_segment_colour(const Image& img, int n_segments, std::vector<int>* counts) {
+// Pixels (nearly) exactly in each segment's colour.
+void count_segment_pixels(const Image& img, int n_segments, std::vector<int>* counts) {
   counts->assign(n_segments, 0);
   for (int y = 0; y < img.height; ++y)
     for (int x = 0; x < img.width; ++x)
       for (int s = 0; s < n_segments; ++s)
         if (colour_distance(img, x, y, segment_color(s)) < 6) ++(*counts)[s];
-  return {};
 }
 
 TEST(FigurePixels, GifFramesShowEachSegmentsColourForItsFrames) {
@@ -114,7 +139,7 @@ TEST(FigurePixels, GifFramesShowEachSegmentsColourForItsFrames) {
   int frames_a = 0, frames_b = 0;
   for (int i = 0; i < anim.n_frames(); ++i) {
     std::vector<int> c;
-    dominant_segment_colour(anim.frame(i), 2, &c);
+    count_segment_pixels(anim.frame(i), 2, &c);
     if (c[0] > 0 && c[1] == 0) ++frames_a;
     if (c[1] > 0 && c[0] == 0) ++frames_b;
   }
@@ -131,7 +156,7 @@ TEST(FigurePixels, StripColoursFollowTheSegmentsInProportion) {
   opt.strip_columns = 8;
   opt.image_width = 800;
   std::vector<int> c;
-  dominant_segment_colour(render_strip(in, opt), 2, &c);
+  count_segment_pixels(render_strip(in, opt), 2, &c);
   ASSERT_GT(c[1], 0);
   EXPECT_NEAR(double(c[0]) / c[1], 3.0, 0.15);
 }

@@ -95,7 +95,7 @@ TEST(RealMotion, BandaiWalkRunBowStreamRendersEverySegment) {
   }
   ASSERT_EQ(n_joints, 21);
   write_npy(dir + "/joints.npy", NpyArray::from_float(joints, {frames, n_joints, 3}));
-  nlohmann::json j = {{"fps", 30}, {"sampler", "real Bandai clips"}, {"segments", segs}, {"parents", parents}};
+  nlohmann::json j = {{"fps", 30}, {"segments", segs}, {"parents", parents}};
   write_file_atomic(dir + "/segments.json", j.dump(2));
 
   RenderReport r = render_generation_outputs(dir, small_options());

@@ -1,0 +1,173 @@
+// pcmdm train: a prepared data set -> a run folder with checkpoints, the loss log and the model
+// that `pcmdm generate --model RUN_DIR` loads (docs/TRAINING.md).
+#include <torch/torch.h>
+
+#include <cstdio>
+#include <cstdlib>
+
+#include "cli/command.h"
+#include "cli/device.h"
+#include "data/dataset_file.h"
+#include "train/cpu_threads.h"
+#include "train/trainer.h"
+#include "util/atomic_file.h"
+#include "util/error.h"
+#include "util/interrupt.h"
+#include "util/progress.h"
+
+namespace pcmdm::cli {
+namespace {
+
+struct TrainArgs {
+  std::string data, out, config_file, arch, history, samples, device = "cpu", threads = "torch";
+  int64_t steps = 0, save_every = 0;
+  int batch = 0;
+  double lr = 0, weight_decay = 0, grad_clip = 0, text_drop = 0;
+  uint64_t seed = 0;
+  bool resume = false, quiet = false;
+  // Options given on the command line (only these override a config file or a resumed run).
+  std::map<std::string, CLI::Option*> opts;
+  bool given(const std::string& name) const { return opts.at(name)->count() > 0; }
+};
+
+// The flags the user gave, on top of `c`.
+RunConfig apply_flags(RunConfig c, const TrainArgs& a) {
+  TrainOptions& t = c.train;
+  if (a.given("--arch")) {
+    if (a.arch == "mdm") c.denoiser.past_frames = 0;
+    else if (c.denoiser.past_frames == 0) c.denoiser.past_frames = 5;  // the authors' h
+  }
+  if (a.given("--steps")) t.steps = a.steps;
+  if (a.given("--batch")) t.batch_size = a.batch;
+  if (a.given("--lr")) t.lr = a.lr;
+  if (a.given("--weight-decay")) t.weight_decay = a.weight_decay;
+  if (a.given("--grad-clip")) t.grad_clip = a.grad_clip;
+  if (a.given("--text-drop")) t.text_drop_prob = a.text_drop;
+  if (a.given("--history")) t.history = parse_history(a.history, "--history");
+  if (a.given("--samples")) t.samples = parse_samples(a.samples, "--samples");
+  if (a.given("--save-every")) t.save_every = a.save_every;
+  if (a.given("--seed")) t.seed = a.seed;
+  t.validate("pcmdm train");
+  return c;
+}
+
+// The config of the run already in `dir`: run.json, else the newest checkpoint that verifies.
+RunConfig stored_run_config(const std::string& dir) {
+  if (file_exists(dir + "/run.json"))
+    return RunConfig::from_json(read_json_file(dir + "/run.json"), dir + "/run.json");
+  for (const std::string& path : list_checkpoints(dir)) {
+    try {
+      return checkpoint_config(read_checkpoint(path), path);
+    } catch (const Error&) {
+    }
+  }
+  fail_input("--resume", dir + " holds no training run to resume (no run.json, no usable checkpoint)");
+}
+
+RunConfig resolve_config(const TrainArgs& a, const Dataset& dataset) {
+  if (!a.resume) {
+    check_input(!file_exists(a.out + "/run.json") && list_checkpoints(a.out).empty(), a.out,
+                "already holds another training run; continue it with --resume or choose another --out");
+    RunConfig base;
+    if (!a.config_file.empty()) base = apply_config_file(base, read_json_file(a.config_file), a.config_file);
+    return make_run_config(dataset, apply_flags(base, a), a.data);
+  }
+  const RunConfig stored = stored_run_config(a.out);
+  RunConfig c = stored;
+  if (!a.config_file.empty()) c = apply_config_file(c, read_json_file(a.config_file), a.config_file);
+  c = apply_flags(c, a);
+  c.denoiser.feature_dim = stored.denoiser.feature_dim;  // set by the data, not by a config file
+  c.denoiser.text_dim = c.text_encoder.dim;
+  c.data = stored.data;
+  const std::string fingerprint = dataset_fingerprint(dataset);
+  check_input(stored.data.value("fingerprint", "") == fingerprint, a.data,
+              "is not the data set this run was trained on (" + stored.data.value("file", std::string("?")) +
+                  "); resume with that file");
+  const std::string conflict = resume_conflict(stored, c);
+  check_input(conflict.empty(), a.out, "cannot resume: " + conflict);
+  return c;
+}
+
+std::string describe(const RunConfig& c) {
+  const DenoiserConfig& d = c.denoiser;
+  char s[256];
+  std::snprintf(s, sizeof s, "%s: latent %d, %d layers, %d heads, FF %d, h = %d; batch %d, lr %g, history %s, %s",
+                d.past_frames > 0 ? "PCMDM" : "MDM", d.latent_dim, d.num_layers, d.num_heads, d.ff_dim,
+                d.past_frames, c.train.batch_size, c.train.lr, history_name(c.train.history),
+                samples_name(c.train.samples));
+  return s;
+}
+
+void run_train(const TrainArgs& a) {
+  check_input(file_exists(a.data), a.data, "no such data file (make one with pcmdm prepare)");
+  if (!a.config_file.empty()) check_input(file_exists(a.config_file), a.config_file, "no such config file");
+  const torch::Device device = parse_device(a.device);
+  const std::string threads = configure_cpu_threads(parse_cpu_thread_policy(a.threads, "--threads"));
+  const Dataset dataset = load_dataset(a.data);
+  const RunConfig config = resolve_config(a, dataset);
+
+  Trainer trainer(dataset, config, a.out, device);
+  auto say = [&](const std::string& line) {
+    if (!a.quiet) std::fprintf(stderr, "%s\n", line.c_str());
+  };
+  if (a.resume) trainer.resume(say);
+  else trainer.start();
+  say("pcmdm train: " + describe(config) + "; " + std::to_string(config.train.steps) + " steps on " +
+      (device.is_cuda() ? "cuda" : "cpu (" + threads + ")"));
+
+  install_interrupt_handler();
+  const int64_t first = trainer.step();
+  Progress progress("train", std::max<int64_t>(1, config.train.steps - first), !a.quiet);
+  double smoothed = -1;
+  TrainCallbacks callbacks;
+  callbacks.stop_requested = [] { return interrupted(); };
+  callbacks.on_message = say;
+  callbacks.on_step = [&](const LossRecord& r, double steps_per_second) {
+    smoothed = smoothed < 0 ? r.loss : 0.98 * smoothed + 0.02 * r.loss;
+    char extra[128];
+    std::snprintf(extra, sizeof extra, "step %lld loss %.4f (avg %.4f) %.2f steps/s", static_cast<long long>(r.step),
+                  r.loss, smoothed, steps_per_second);
+    progress.update(r.step - first, extra);
+  };
+  const TrainResult result = trainer.run(callbacks);
+  if (result.status == TrainResult::Status::NonFinite) fail_internal(result.message);
+  char line[160];
+  std::snprintf(line, sizeof line, "loss (mean of the last steps) %.4f", result.recent_loss);
+  progress.finish(line);
+  say(result.message + "; model in " + a.out + " (model.json, model.safetensors), loss curve " + a.out + "/loss.png");
+  if (result.status == TrainResult::Status::Interrupted) std::exit(130);
+}
+
+void setup(CLI::App& app) {
+  auto a = std::make_shared<TrainArgs>();
+  auto* sub = app.add_subcommand("train", "Train a PCMDM (or MDM) model on a prepared data set");
+  auto& o = a->opts;
+  sub->add_option("--data", a->data, "Prepared data set (.pcd, from pcmdm prepare)")->required();
+  sub->add_option("--out", a->out, "Run folder: checkpoints, loss.csv, loss.png and the model")->required();
+  o["--config"] = sub->add_option("--config", a->config_file,
+                                  "JSON: DenoiserConfig keys (configs/*.json) or {\"denoiser\", \"text_encoder\", \"train\"}");
+  o["--arch"] = sub->add_option("--arch", a->arch, "pcmdm (past-conditioned) or mdm (past_frames = 0)")
+                    ->check(CLI::IsMember({"mdm", "pcmdm"}));
+  o["--steps"] = sub->add_option("--steps", a->steps, "Total optimiser steps of the run (default 100000)");
+  o["--batch"] = sub->add_option("--batch", a->batch, "Batch size in samples (default 32)");
+  o["--lr"] = sub->add_option("--lr", a->lr, "AdamW learning rate (default 1e-4)");
+  o["--weight-decay"] = sub->add_option("--weight-decay", a->weight_decay, "AdamW weight decay (default 0)");
+  o["--grad-clip"] = sub->add_option("--grad-clip", a->grad_clip, "Clip the gradient's global norm (default 0 = off)");
+  o["--text-drop"] = sub->add_option("--text-drop", a->text_drop, "Probability of training without text (CFG, default 0.1)");
+  o["--history"] = sub->add_option("--history", a->history, "Past frames of segment 2 from the model's prediction "
+                                                            "of segment 1 (model, default) or the ground truth (gt)");
+  o["--samples"] = sub->add_option("--samples", a->samples, "Train on pairs (default), single clips, or both");
+  o["--save-every"] = sub->add_option("--save-every", a->save_every, "Checkpoint every N steps (default 1000)");
+  o["--seed"] = sub->add_option("--seed", a->seed, "Random seed (default 0)");
+  sub->add_option("--device", a->device, "cpu or cuda")->capture_default_str();
+  sub->add_option("--threads", a->threads, "CPU cores: torch (torch threads, OpenBLAS 1), blas, or stock")
+      ->capture_default_str();
+  sub->add_flag("--resume", a->resume, "Continue the run in --out from its newest valid checkpoint");
+  sub->add_flag("--quiet", a->quiet, "No progress output");
+  sub->callback([a] { run_train(*a); });
+}
+
+PCMDM_REGISTER_COMMAND(setup, 20);
+
+}  // namespace
+}  // namespace pcmdm::cli

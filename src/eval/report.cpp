@@ -1,0 +1,101 @@
+// report.md (the paper's Table 1 and Table 2 layout, per kind of stream) and report.json.
+#include <cstdio>
+
+#include "eval/protocol.h"
+#include "util/atomic_file.h"
+
+namespace pcmdm {
+namespace {
+
+std::string cell(const EvalRow& row, const std::string& key) {
+  auto it = row.metrics.find(key);
+  if (it == row.metrics.end()) return "n/a";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.3f ± %.3f", it->second.mean, it->second.interval);
+  return buf;
+}
+
+std::string table(const StreamResult& s, const std::vector<std::pair<std::string, std::string>>& columns) {
+  std::string out = "| Method |";
+  std::string rule = "|---|";
+  for (const auto& [key, title] : columns) out += " " + title + " |", rule += "---|";
+  out += "\n" + rule + "\n";
+  for (const EvalRow& row : s.rows) {
+    out += "| " + row.method + " |";
+    for (const auto& [key, title] : columns) out += " " + cell(row, key) + " |";
+    out += "\n";
+  }
+  return out;
+}
+
+std::string stream_title(const std::string& stream) {
+  return stream == "pairs" ? "Stream (a): test pairs cut from one clip" : "Stream (b): mixed streams of two different test prompts";
+}
+
+}  // namespace
+
+std::string report_markdown(const EvalReport& report) {
+  const nlohmann::json& s = report.setup;
+  std::string out = "# pcmdm evaluation (paper Tables 1-2)\n\n";
+  out += "Data `" + s.value("dataset", std::string()) + "`, split `" + s.value("eval_split", std::string()) + "`; " +
+         std::to_string(s.value("reps", 0)) + " repetitions of " + std::to_string(s.value("samples", 0)) +
+         " streams; " + std::to_string(s.value("steps", 0)) + " diffusion steps" + (s.value("ddim", false) ? " (DDIM)" : "") +
+         ", guidance " + std::to_string(s.value("guidance", 0.0)).substr(0, 4) + ", seed " +
+         std::to_string(s.value("seed", uint64_t(0))) + ". Values: mean ± 95% interval over repetitions " +
+         "(1.96 std / sqrt(reps)). Definitions: docs/EVALUATION.md.\n";
+  for (const StreamResult& st : report.streams) {
+    out += "\n## " + stream_title(st.stream) + "\n\n";
+    if (st.rows.empty()) {
+      out += "Not evaluated: the evaluation split has no such streams (" + std::to_string(st.candidates) +
+             " candidates).\n";
+      continue;
+    }
+    const bool mixed = st.stream == "mixed";
+    out += std::to_string(st.candidates) + " candidate test " + (mixed ? "clips" : "pairs") + ".\n\n";
+    out += "### Table 1\n\n";
+    out += table(st, {{"fid", mixed ? "FID (segments) ↓" : "FID ↓"},
+                      {"r_top1", "R-Precision Top-1 ↑"},
+                      {"r_top2", "Top-2 ↑"},
+                      {"r_top3", "Top-3 ↑"},
+                      {"mm_dist", "MultimodalDist ↓"},
+                      {"diversity", "Diversity →"}});
+    if (mixed)
+      out += "\nReal row: single test clips against their own texts (no real motion exists for two different "
+             "prompts); FID of each generated segment against the real test clips.\n";
+    out += "\n### Table 2\n\n";
+    out += table(st, {{"td_aligned", "Transition Dist w/ align. ↓"},
+                      {"td", "Transition Dist w/out align. ↓"},
+                      {"peak_jerk", "Peak Jerk ↓"},
+                      {"auj", "AUJ ↓"}});
+    char buf[160];
+    std::snprintf(buf, sizeof buf,
+                  "\nTransition distance in metres; jerk per frame^3 (FlowMDM's units) in a window of %d frames; "
+                  "ground-truth mean jerk %.5f.\n",
+                  s.value("jerk_window", 0), s.value("gt_mean_jerk", 0.0));
+    out += buf;
+  }
+  return out;
+}
+
+nlohmann::json report_json(const EvalReport& report) {
+  nlohmann::json streams = nlohmann::json::object();
+  for (const StreamResult& st : report.streams) {
+    nlohmann::json rows = nlohmann::json::array();
+    for (const EvalRow& row : st.rows) {
+      nlohmann::json metrics = nlohmann::json::object();
+      for (const auto& [key, m] : row.metrics)
+        metrics[key] = {{"mean", m.mean}, {"interval95", m.interval}, {"reps", m.count}};
+      rows.push_back({{"method", row.method}, {"metrics", metrics}});
+    }
+    streams[st.stream] = {{"candidates", st.candidates}, {"rows", rows}};
+  }
+  return {{"format", "pcmdm-eval-report-1"}, {"setup", report.setup}, {"streams", streams}};
+}
+
+void write_report(const std::string& dir, const EvalReport& report) {
+  make_directories(dir);
+  write_file_atomic(dir + "/report.json", report_json(report).dump(2) + "\n");
+  write_file_atomic(dir + "/report.md", report_markdown(report));
+}
+
+}  // namespace pcmdm

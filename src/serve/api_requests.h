@@ -1,0 +1,37 @@
+#pragma once
+// The JSON bodies of the HTTP API, parsed strictly: wrong types, out-of-range values and unknown
+// fields are BadInput errors naming the field (answered as 400 {"error": "..."}).
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "sampling/stream_generator.h"
+#include "serve/serve_limits.h"
+
+namespace pcmdm {
+
+// POST /api/generate
+struct GenerateRequest {
+  std::vector<Prompt> prompts;
+  GenerationOptions options;
+  std::string format = "json";  // "json" | "bvh"
+};
+GenerateRequest parse_generate_request(const std::string& body, const ServeLimits& limits, uint64_t default_seed);
+
+// POST /api/sessions: fixed for the session's lifetime.
+struct SessionSettings {
+  std::string sampler = "inpainting";  // inpainting | autoregressive | independent
+  int steps = 50;
+  bool ddim = false;
+  double guidance_scale = 2.0;
+  uint64_t seed = 0;
+  int inpaint_frames = 2;  // k (inpainting only)
+  int revise_frames = 0;   // r: frames of the previous segment each new one may revise
+};
+SessionSettings parse_session_request(const std::string& body, const ServeLimits& limits, uint64_t default_seed);
+std::vector<std::string> session_sampler_names();
+
+// POST /api/sessions/{id}/prompts: {"text": "...", "seconds": 2}
+Prompt parse_prompt_request(const std::string& body, const ServeLimits& limits);
+
+}  // namespace pcmdm

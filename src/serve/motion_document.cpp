@@ -1,0 +1,65 @@
+#include "serve/motion_document.h"
+
+#include <cmath>
+
+#include "motion/features.h"
+#include "util/error.h"
+
+namespace pcmdm {
+
+GeneratedMotion motion_from_canvas(const MotionModel& model, const torch::Tensor& canvas,
+                                   const std::vector<Prompt>& prompts, const std::vector<int>& n_frames) {
+  GeneratedMotion g;
+  g.prompts = prompts;
+  g.n_frames = n_frames;
+  int at = 0;
+  for (int n : n_frames) g.first_frames.push_back(at), at += n;
+  if (at != canvas.size(0)) fail_internal("motion_from_canvas: segments do not cover the canvas");
+  g.fps = model.fps;
+  torch::Tensor features = model.unnormalize(canvas).to(torch::kCPU, torch::kFloat64).contiguous();
+  g.features.n_frames = int(features.size(0));
+  g.features.dim = int(features.size(1));
+  g.features.values.assign(features.data_ptr<double>(), features.data_ptr<double>() + features.numel());
+  g.skeleton = model.skeleton;
+  g.motion = features_to_motion(model.skeleton, g.features, model.fps);
+  convert_to_y_up(g.skeleton, g.motion);
+  const auto positions = forward_kinematics(g.skeleton, g.motion);
+  g.joints.reserve(positions.size() * 3);
+  for (const auto& p : positions)
+    for (double c : p) g.joints.push_back(float(c * g.skeleton.metres_per_unit));
+  return g;
+}
+
+nlohmann::json motion_json(const GeneratedMotion& g) {
+  nlohmann::json j;
+  const int T = g.motion.n_frames, J = g.motion.n_joints;
+  j["fps"] = g.fps;
+  j["n_frames"] = T;
+  j["n_joints"] = J;
+  j["joint_names"] = g.skeleton.names;
+  j["parents"] = g.skeleton.parents;
+  j["segments"] = nlohmann::json::array();
+  for (size_t i = 0; i < g.prompts.size(); ++i)
+    j["segments"].push_back({{"text", g.prompts[i].text},
+                             {"seconds", g.prompts[i].seconds},
+                             {"first_frame", g.first_frames[i]},
+                             {"n_frames", g.n_frames[i]}});
+  nlohmann::json frames = nlohmann::json::array();
+  for (int t = 0; t < T; ++t) {
+    nlohmann::json frame = nlohmann::json::array();
+    for (int k = 0; k < J; ++k) {
+      const float* p = &g.joints[(size_t(t) * J + k) * 3];
+      // 0.1 mm is far below what a viewer shows, and keeps the numbers short.
+      frame.push_back({std::round(p[0] * 1e4) / 1e4, std::round(p[1] * 1e4) / 1e4, std::round(p[2] * 1e4) / 1e4});
+    }
+    frames.push_back(std::move(frame));
+  }
+  j["joints"] = std::move(frames);
+  return j;
+}
+
+std::string dump_json(const nlohmann::json& j) {
+  return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
+}  // namespace pcmdm

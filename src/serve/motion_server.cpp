@@ -1,0 +1,383 @@
+#include "serve/motion_server.h"
+
+// Built against the Debian library: CMake passes its CPPHTTPLIB_* definitions (cpp-httplib.pc).
+#include <httplib.h>
+
+#include <atomic>
+#include <chrono>
+#include <filesystem>
+#include <random>
+#include <thread>
+
+#include "io/bvh.h"
+#include "sampling/sampler.h"
+#include "serve/api_requests.h"
+#include "serve/http_error.h"
+#include "serve/job_gate.h"
+#include "serve/motion_document.h"
+#include "serve/stream_session.h"
+#include "text/builtin_text_encoder.h"
+#include "util/error.h"
+
+namespace pcmdm {
+namespace {
+
+using nlohmann::json;
+using Clock = std::chrono::steady_clock;
+
+constexpr auto kHeartbeat = std::chrono::seconds(15);
+
+uint64_t random_seed() {
+  static std::mutex mutex;
+  static std::mt19937_64 rng{std::random_device{}()};
+  std::lock_guard<std::mutex> lock(mutex);
+  return rng() >> 11;  // 53 bits: exact as a JavaScript number
+}
+
+void send_json(httplib::Response& res, int status, const json& j) {
+  res.status = status;
+  res.set_content(dump_json(j), "application/json");
+}
+
+void send_error(httplib::Response& res, int status, const std::string& message) {
+  send_json(res, status, {{"error", message}});
+}
+
+void send_attachment(httplib::Response& res, const std::string& text, const std::string& filename) {
+  res.status = 200;
+  res.set_header("Content-Disposition", "attachment; filename=\"" + filename + "\"");
+  res.set_content(text, "application/octet-stream");
+}
+
+const char* kNoViewerPage =
+    "<!doctype html><meta charset=utf-8><title>pcmdm serve</title>"
+    "<p>The viewer's files were not found next to the binary. Build them with <code>web/build.sh</code> "
+    "or pass <code>--web-root DIR</code> (a folder holding index.html). The API is up: see "
+    "<code>docs/SERVE.md</code>, e.g. <a href=\"/api/model\">/api/model</a>.</p>\n";
+
+}  // namespace
+
+struct MotionServer::Impl {
+  MotionModel& model;
+  ServeOptions options;
+  httplib::Server http;
+  SessionStore sessions;
+  JobGate gate;
+  std::atomic<int> event_streams{0};
+  std::thread thread;
+  int port = -1;
+
+  Impl(MotionModel& m, ServeOptions o)
+      : model(m),
+        options(std::move(o)),
+        sessions(options.limits),
+        gate(options.limits.max_running_jobs, options.limits.max_queued_jobs) {}
+
+  // Every handler runs through here: bad input is 400, refusals carry their status, and nothing
+  // escapes as a crash.
+  void guarded(httplib::Response& res, const std::function<void()>& handler) {
+    try {
+      handler();
+    } catch (const HttpError& e) {
+      send_error(res, e.status(), e.what());
+    } catch (const Error& e) {
+      send_error(res, e.kind() == ErrorKind::BadInput ? 400 : 500, e.what());
+    } catch (const std::exception& e) {
+      send_error(res, 500, std::string("internal error: ") + e.what());
+    }
+  }
+
+  std::unique_ptr<JobGate::Ticket> admit() {
+    auto ticket = gate.try_admit();
+    if (!ticket)
+      throw HttpError(503, "the server is busy: " + std::to_string(gate.running()) + " generation(s) running and " +
+                               std::to_string(gate.waiting()) + " waiting; try again shortly");
+    return ticket;
+  }
+
+  json model_info() const {
+    json j;
+    j["fps"] = model.fps;
+    j["min_seconds"] = model.min_frames / model.fps;
+    j["max_seconds"] = model.max_frames / model.fps;
+    j["min_frames"] = model.min_frames;
+    j["max_frames"] = model.max_frames;
+    j["past_frames"] = model.config.past_frames;
+    j["architecture"] = model.config.past_frames > 0 ? "pcmdm" : "mdm";
+    j["n_joints"] = model.skeleton.n_joints();
+    j["joint_names"] = model.skeleton.names;
+    j["parents"] = model.skeleton.parents;
+    if (auto* builtin = dynamic_cast<const BuiltinTextEncoderImpl*>(model.text_module.get()))
+      j["vocabulary"] = builtin->tokenizer().words();
+    j["provenance"] = model.provenance;
+    j["samplers"] = sampler_names();
+    j["session_samplers"] = session_sampler_names();
+    const ServeLimits& l = options.limits;
+    j["limits"] = {{"max_body_bytes", l.max_body_bytes},
+                   {"max_prompt_chars", l.max_prompt_chars},
+                   {"max_prompts_per_request", l.max_prompts_per_request},
+                   {"max_segments_per_session", l.max_segments_per_session},
+                   {"max_sessions", l.max_sessions},
+                   {"session_idle_seconds", l.session_idle_seconds},
+                   {"max_running_jobs", l.max_running_jobs},
+                   {"max_queued_jobs", l.max_queued_jobs},
+                   {"max_event_streams", l.max_event_streams},
+                   {"min_steps", l.min_steps},
+                   {"max_steps", l.max_steps},
+                   {"default_steps", l.default_steps}};
+    return j;
+  }
+
+  // POST /api/generate: the whole stream at once, with any of the four samplers.
+  void generate(const httplib::Request& req, httplib::Response& res) {
+    GenerateRequest r = parse_generate_request(req.body, options.limits, random_seed());
+    std::vector<SegmentPlan> plan;
+    for (size_t i = 0; i < r.prompts.size(); ++i) {
+      plan.push_back({torch::Tensor(), frames_for(model, r.prompts[i], int(i))});
+      if (auto* builtin = dynamic_cast<const BuiltinTextEncoderImpl*>(model.text_module.get()))
+        builtin->tokenizer().encode(r.prompts[i].text);  // unknown words: 400 before queueing
+    }
+    check_plan(r.options.sampler, plan, r.options.sampler_options, model.config.max_frames);
+    auto ticket = admit();
+    ticket->wait_turn();
+    const auto t0 = Clock::now();
+    GeneratedMotion g = generate_stream(model, r.prompts, r.options);
+    const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    if (r.format == "bvh") return send_attachment(res, format_bvh(g.skeleton, g.motion), "motion.bvh");
+    json j = motion_json(g);
+    j["sampler"] = r.options.sampler;
+    j["steps"] = r.options.steps;
+    j["ddim"] = r.options.ddim;
+    j["guidance"] = r.options.guidance_scale;
+    j["seed"] = r.options.seed;
+    j["transition_frames"] = r.options.sampler_options.transition_frames;
+    j["inpaint_frames"] = r.options.sampler_options.inpaint_frames;
+    j["generation_seconds"] = seconds;
+    send_json(res, 200, j);
+  }
+
+  void create_session(const httplib::Request& req, httplib::Response& res) {
+    SessionSettings settings = parse_session_request(req.body, options.limits, random_seed());
+    auto session = sessions.create(settings, model);
+    send_json(res, 201, session->document());
+  }
+
+  // POST /api/sessions/{id}/prompts: one more segment, conditioned on the motion so far.
+  void append_prompt(const std::string& id, const httplib::Request& req, httplib::Response& res) {
+    auto session = sessions.get(id);
+    const Prompt prompt = parse_prompt_request(req.body, options.limits);
+    if (!session->try_begin())
+      throw HttpError(409, "session " + id + " is still generating its previous segment; wait for it");
+    struct EndOnExit {
+      StreamSession& s;
+      ~EndOnExit() { s.end(); }
+    } end_on_exit{*session};
+    session->check_append(model, prompt, options.limits);
+    const int index = session->n_segments();
+    auto ticket = admit();
+    EventLog& events = session->events();
+    events.publish("queued", dump_json({{"segment", index}, {"waiting", gate.waiting()}}));
+    ticket->wait_turn();
+    const auto t0 = Clock::now();
+    int first_changed = 0;
+    try {
+      int last_percent = -1;
+      first_changed = session->append(model, prompt, [&](int done, int total) {
+        const int percent = done * 100 / total;
+        if (percent == last_percent) return;
+        last_percent = percent;
+        events.publish("progress", dump_json({{"segment", index}, {"step", done}, {"total", total}}));
+      });
+    } catch (const std::exception& e) {
+      events.publish("error", dump_json({{"segment", index}, {"error", e.what()}}));
+      throw;
+    }
+    const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    events.publish("segment", dump_json({{"segment", index}, {"n_frames", session->n_frames()},
+                                         {"first_changed_frame", first_changed}}));
+    json j = session->document(first_changed);
+    j["appended"] = index;
+    j["generation_seconds"] = seconds;
+    send_json(res, 200, j);
+  }
+
+  // GET /api/sessions/{id}/events: server-sent events until the session ends or the client leaves.
+  void event_stream(const std::string& id, const httplib::Request& req, httplib::Response& res) {
+    auto session = sessions.get(id);
+    if (++event_streams > options.limits.max_event_streams) {
+      --event_streams;
+      throw HttpError(503, "too many open event streams (" + std::to_string(options.limits.max_event_streams) + ")");
+    }
+    uint64_t last = session->events().last_seq();
+    if (req.has_header("Last-Event-ID")) {
+      try {
+        last = std::min<uint64_t>(std::stoull(req.get_header_value("Last-Event-ID")), last);
+      } catch (const std::exception&) {  // a malformed id: start from now
+      }
+    }
+    auto cursor = std::make_shared<uint64_t>(last);
+    auto opened = std::make_shared<bool>(false);
+    res.set_header("Cache-Control", "no-cache");
+    res.set_chunked_content_provider(
+        "text/event-stream",
+        [session, cursor, opened](size_t, httplib::DataSink& sink) {
+          if (!*opened) {
+            *opened = true;
+            const std::string hello = ": connected\n\n";
+            return sink.write(hello.data(), hello.size());
+          }
+          Event e = session->events().next(*cursor, kHeartbeat);
+          if (session->events().closed()) {
+            sink.done();
+            return true;
+          }
+          const std::string text = e.seq == 0 ? std::string(": keep-alive\n\n") : format_sse(e);
+          if (e.seq != 0) *cursor = e.seq;
+          return sink.write(text.data(), text.size());
+        },
+        [this](bool) { --event_streams; });
+  }
+
+  void routes() {
+    const std::string session = R"(/api/sessions/([0-9a-f]{1,64}))";
+    http.Get("/api/health", [this](const httplib::Request&, httplib::Response& res) {
+      send_json(res, 200, {{"status", "ok"}, {"running", gate.running()}, {"waiting", gate.waiting()},
+                           {"sessions", sessions.size()}});
+    });
+    http.Get("/api/model", [this](const httplib::Request&, httplib::Response& res) {
+      guarded(res, [&] { send_json(res, 200, model_info()); });
+    });
+    http.Post("/api/generate", [this](const httplib::Request& req, httplib::Response& res) {
+      guarded(res, [&] { generate(req, res); });
+    });
+    http.Post("/api/sessions", [this](const httplib::Request& req, httplib::Response& res) {
+      guarded(res, [&] { create_session(req, res); });
+    });
+    http.Get(session, [this](const httplib::Request& req, httplib::Response& res) {
+      guarded(res, [&] {
+        int from = 0;
+        if (req.has_param("from_frame")) {
+          const std::string v = req.get_param_value("from_frame");
+          check_input(!v.empty() && v.size() < 10 && v.find_first_not_of("0123456789") == std::string::npos,
+                      "from_frame", "must be a non-negative integer");
+          from = std::stoi(v);
+        }
+        send_json(res, 200, sessions.get(req.matches[1])->document(from));
+      });
+    });
+    http.Delete(session, [this](const httplib::Request& req, httplib::Response& res) {
+      guarded(res, [&] {
+        if (!sessions.remove(req.matches[1])) throw HttpError(404, "unknown or expired session '" +
+                                                                       std::string(req.matches[1]) + "'");
+        res.status = 204;
+      });
+    });
+    http.Post(session + "/prompts", [this](const httplib::Request& req, httplib::Response& res) {
+      guarded(res, [&] { append_prompt(req.matches[1], req, res); });
+    });
+    http.Get(session + "/bvh", [this](const httplib::Request& req, httplib::Response& res) {
+      guarded(res, [&] {
+        const std::string id = req.matches[1];
+        send_attachment(res, sessions.get(id)->bvh(), "pcmdm-" + id.substr(0, 8) + ".bvh");
+      });
+    });
+    http.Get(session + "/events", [this](const httplib::Request& req, httplib::Response& res) {
+      guarded(res, [&] { event_stream(req.matches[1], req, res); });
+    });
+    if (options.web_root.empty()) {
+      http.Get("/", [](const httplib::Request&, httplib::Response& res) {
+        res.set_content(kNoViewerPage, "text/html; charset=utf-8");
+      });
+    } else if (!http.set_mount_point("/", options.web_root)) {
+      fail_input("--web-root " + options.web_root, "not a readable folder");
+    }
+    // Errors httplib answers by itself (unknown path, body too large, ...) get a JSON body too.
+    http.set_error_handler(httplib::Server::HandlerWithResponse([this](const httplib::Request& req,
+                                                                       httplib::Response& res) {
+      if (!res.body.empty()) return httplib::Server::HandlerResponse::Unhandled;
+      std::string message = "HTTP " + std::to_string(res.status);
+      if (res.status == 404) message = "no such endpoint: " + req.method + " " + req.path;
+      if (res.status == 413)
+        message = "request body larger than " + std::to_string(options.limits.max_body_bytes) + " bytes";
+      send_error(res, res.status, message);
+      return httplib::Server::HandlerResponse::Handled;
+    }));
+    http.set_exception_handler([](const httplib::Request&, httplib::Response& res, std::exception_ptr ep) {
+      std::string what = "unknown";
+      try {
+        std::rethrow_exception(ep);
+      } catch (const std::exception& e) {
+        what = e.what();
+      } catch (...) {
+      }
+      send_error(res, 500, "internal error: " + what);
+    });
+    if (options.log) {
+      http.set_logger([this](const httplib::Request& req, const httplib::Response& res) {
+        options.log(req.method + " " + req.path + " " + std::to_string(res.status));
+      });
+    }
+    http.set_payload_max_length(options.limits.max_body_bytes);
+    // Threads: event streams hold one each; the rest serve requests (generation is gated anyway).
+    const size_t threads = size_t(8 + options.limits.max_event_streams + options.limits.max_queued_jobs +
+                                  options.limits.max_running_jobs);
+    http.new_task_queue = [threads] { return new httplib::ThreadPool(threads); };
+  }
+};
+
+MotionServer::MotionServer(MotionModel& model, ServeOptions options)
+    : impl_(std::make_unique<Impl>(model, std::move(options))) {
+  impl_->routes();
+}
+
+MotionServer::~MotionServer() { stop(); }
+
+int MotionServer::bind() {
+  const std::string where = impl_->options.host + ":" + std::to_string(impl_->options.port);
+  if (impl_->options.port == 0) {
+    impl_->port = impl_->http.bind_to_any_port(impl_->options.host);
+    check_input(impl_->port > 0, where, "cannot listen on any port of this address");
+  } else {
+    check_input(impl_->options.port > 0 && impl_->options.port < 65536, where, "port must be 1..65535");
+    check_input(impl_->http.bind_to_port(impl_->options.host, impl_->options.port), where,
+                "cannot listen here (address in use, or not an address of this machine)");
+    impl_->port = impl_->options.port;
+  }
+  return impl_->port;
+}
+
+void MotionServer::listen() { impl_->http.listen_after_bind(); }
+
+void MotionServer::start() {
+  bind();
+  impl_->thread = std::thread([this] { listen(); });
+  while (!impl_->http.is_running()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+}
+
+void MotionServer::stop() {
+  if (!impl_) return;
+  impl_->sessions.close_all();
+  impl_->http.stop();
+  if (impl_->thread.joinable()) impl_->thread.join();
+}
+
+int MotionServer::port() const { return impl_->port; }
+
+std::string find_web_root(const std::string& flag) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!flag.empty()) {
+    check_input(fs::is_regular_file(fs::path(flag) / "index.html", ec), "--web-root " + flag,
+                "no index.html in this folder");
+    return flag;
+  }
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) return "";
+  const fs::path dir = exe.parent_path();
+  for (const fs::path& candidate : {dir / "web", dir / ".." / "web" / "dist", dir / ".." / "share" / "pcmdm" / "web"}) {
+    if (fs::is_regular_file(candidate / "index.html", ec)) return fs::weakly_canonical(candidate, ec).string();
+  }
+  return "";
+}
+
+}  // namespace pcmdm

@@ -1,0 +1,133 @@
+// Browser test of the viewer served by `pcmdm serve`, in headless Chromium driven by
+// playwright-core: open the page, add two prompts, see the animation advance and the canvas drawn,
+// download the BVH, and take a screenshot.
+//   node viewer_test.mjs URL OUT_DIR [--shot-only]
+// Exit 0 = pass, 1 = fail (the reason on stderr). Needs /usr/bin/chromium (or $CHROMIUM) and
+// web/node_modules/playwright-core (web/build.sh installs it).
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import { fileURLToPath, pathToFileURL } from 'node:url';
+
+const here = path.dirname(fileURLToPath(import.meta.url));
+const playwright = path.join(here, '..', '..', 'web', 'node_modules', 'playwright-core', 'index.mjs');
+const { chromium } = await import(pathToFileURL(playwright).href);
+
+const [url, outDir] = process.argv.slice(2);
+if (!url || !outDir) {
+  console.error('usage: node viewer_test.mjs URL OUT_DIR');
+  process.exit(2);
+}
+fs.mkdirSync(outDir, { recursive: true });
+
+function check(condition, message) {
+  if (!condition) throw new Error(message);
+}
+
+const profile = fs.mkdtempSync(path.join(os.tmpdir(), 'pcmdm-chromium-'));
+const context = await chromium.launchPersistentContext(profile, {
+  executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
+  headless: true,
+  acceptDownloads: true,
+  viewport: { width: 1280, height: 720 },
+  args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+    '--disable-background-networking', '--disable-component-update', '--disable-sync',
+    '--enable-unsafe-swiftshader'],
+});
+const errors = [];
+let failed = false;
+try {
+  const page = context.pages()[0] || (await context.newPage());
+  page.on('pageerror', (e) => errors.push(`page error: ${e.message}`));
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(`console: ${m.text()}`); });
+  page.on('response', (r) => { if (r.status() >= 400) errors.push(`HTTP ${r.status()} for ${r.url()}`); });
+  page.setDefaultTimeout(60000);
+  await page.goto(url);
+  await page.waitForSelector('body[data-ready="true"]');
+
+  const addPrompt = async (text, seconds, count) => {
+    await page.fill('#prompt-text', text);
+    await page.fill('#prompt-seconds', String(seconds));
+    await page.click('#add-button');
+    await page.waitForFunction((n) => document.querySelectorAll('#segment-list li').length === n, count);
+    const error = await page.textContent('#error');
+    check(!error, `adding "${text}" failed: ${error}`);
+  };
+  await addPrompt('walk forward', 1.0, 1);
+  await addPrompt('turn left', 0.8, 2);
+  const timeline = await page.$$eval('#segments div', (ds) => ds.map((d) => [d.textContent, d.style.background]));
+  check(timeline.length === 2 && timeline[0][0] === 'walk forward' && timeline[1][0] === 'turn left',
+    `timeline shows ${JSON.stringify(timeline)}`);
+  check(timeline[0][1] !== timeline[1][1], 'the two segments have the same colour');
+  const counter = await page.textContent('#frame-counter');
+  check(/\/ 54 /.test(counter), `frame counter says "${counter}", expected 54 frames`);
+
+  // The animation advances: the frame counter moves by itself.
+  const frameNow = () => page.$eval('#frame-counter', (e) => Number(e.dataset.frame));
+  const seen = new Set([await frameNow()]);
+  for (let i = 0; i < 20 && seen.size < 3; ++i) {
+    await page.waitForTimeout(150);
+    seen.add(await frameNow());
+  }
+  check(seen.size >= 3, `the frame counter did not move: ${[...seen]}`);
+
+  // The canvas is not blank: many pixels differ from the background, in several colours.
+  const pixels = await page.evaluate(() => {
+    const src = document.getElementById('scene');
+    const c = document.createElement('canvas');
+    c.width = 320;
+    c.height = Math.round((320 * src.height) / src.width);
+    const g = c.getContext('2d');
+    g.drawImage(src, 0, 0, c.width, c.height);
+    const d = g.getImageData(0, 0, c.width, c.height).data;
+    let differing = 0;
+    const colours = new Set();
+    for (let i = 0; i < d.length; i += 4) {
+      if (Math.abs(d[i] - 0x16) + Math.abs(d[i + 1] - 0x19) + Math.abs(d[i + 2] - 0x1d) > 24) ++differing;
+      colours.add((d[i] >> 4) * 256 + (d[i + 1] >> 4) * 16 + (d[i + 2] >> 4));
+    }
+    return { differing, total: d.length / 4, colours: colours.size };
+  });
+  check(pixels.differing > 0.002 * pixels.total && pixels.colours > 8,
+    `the 3D view looks blank: ${JSON.stringify(pixels)}`);
+
+  // Scrubbing: a click at the timeline's middle lands on the middle frame.
+  await page.click('#play-button');
+  const box = await (await page.$('#timeline')).boundingBox();
+  await page.mouse.click(box.x + box.width * 0.5, box.y + box.height / 2);
+  const mid = await frameNow();
+  check(Math.abs(mid - 27) <= 1, `scrubbing to the middle gave frame ${mid}, expected about 27`);
+  await page.click('#play-button');
+
+  // Download the BVH of the whole stream.
+  const [download] = await Promise.all([page.waitForEvent('download'), page.click('#download-bvh')]);
+  const bvhPath = path.join(outDir, 'viewer_download.bvh');
+  await download.saveAs(bvhPath);
+  const bvh = fs.readFileSync(bvhPath, 'utf8');
+  check(bvh.startsWith('HIERARCHY') && /Frames:\s*54\b/.test(bvh), `the downloaded BVH is wrong: ${bvh.slice(0, 80)}`);
+
+  // Joints as JSON.
+  const [json] = await Promise.all([page.waitForEvent('download'), page.click('#download-json')]);
+  const jointsPath = path.join(outDir, 'viewer_download.json');
+  await json.saveAs(jointsPath);
+  const joints = JSON.parse(fs.readFileSync(jointsPath, 'utf8'));
+  check(joints.n_frames === 54 && joints.joints.length === 54 && joints.joints[0].length === joints.n_joints,
+    'the downloaded joints JSON is wrong');
+
+  await page.waitForTimeout(300);
+  await page.screenshot({ path: path.join(outDir, 'viewer.png') });
+  check(errors.length === 0, `the page reported errors:\n${errors.join('\n')}`);
+  console.log(`viewer test passed: 2 segments, frames seen ${[...seen].join(',')}, ${pixels.differing} drawn pixels; ` +
+    `screenshot ${path.join(outDir, 'viewer.png')}`);
+} catch (e) {
+  failed = true;
+  console.error(`viewer test failed: ${e.message}`);
+  try {
+    const page = context.pages()[0];
+    if (page) await page.screenshot({ path: path.join(outDir, 'viewer_failure.png') });
+  } catch (_) { /* the page may be gone */ }
+} finally {
+  await context.close();
+  fs.rmSync(profile, { recursive: true, force: true });
+}
+process.exit(failed ? 1 : 0);

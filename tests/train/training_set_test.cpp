@@ -1,0 +1,89 @@
+#include "train/training_set.h"
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "train_test_data.h"
+#include "util/error.h"
+
+namespace pcmdm {
+namespace {
+
+using testing::synthetic_dataset;
+
+TEST(TrainingSet, EveryEpochVisitsEverySampleOnce) {
+  Dataset data = synthetic_dataset(3, 3);  // 9 pairs
+  TrainingSet set(data, SampleSource::Pairs, 11);
+  ASSERT_EQ(set.size(), 9);
+  for (int epoch = 0; epoch < 3; ++epoch) {
+    std::set<int64_t> seen;
+    for (int k = 0; k < 9; ++k) seen.insert(set.item_at(epoch * 9 + k));
+    EXPECT_EQ(seen.size(), 9u) << "epoch " << epoch;
+  }
+  std::vector<int64_t> e0, e1;
+  for (int k = 0; k < 9; ++k) e0.push_back(set.item_at(k)), e1.push_back(set.item_at(9 + k));
+  EXPECT_NE(e0, e1);  // a fresh order per epoch
+  TrainingSet again(data, SampleSource::Pairs, 11);
+  for (int k = 0; k < 9; ++k) EXPECT_EQ(again.item_at(9 + k), e1[size_t(k)]);  // a function of (seed, k)
+}
+
+TEST(TrainingSet, BatchesArePaddedNormalisedSegmentsWithMasks) {
+  Dataset data = synthetic_dataset(1, 2);
+  TrainingSet set(data, SampleSource::Pairs, 0);
+  TrainRng rng(0);
+  const TrainBatch b = set.batch(0, 2, rng);
+  ASSERT_EQ(b.first.rows(), 2);
+  ASSERT_EQ(b.second.rows(), 2);
+  EXPECT_TRUE(b.pair_rows.equal(torch::tensor({0, 1}, torch::kInt64)));
+  for (int r = 0; r < 2; ++r) {
+    const Sample& s = data.pairs[size_t(set.item_at(r))];
+    const int n1 = s.segments[0].n_frames, n2 = s.segments[1].n_frames;
+    EXPECT_EQ(b.first.lengths[r].item<int64_t>(), n1);
+    EXPECT_EQ(b.second.lengths[r].item<int64_t>(), n2);
+    EXPECT_EQ(b.first.mask[r].sum().item<int64_t>(), n1);
+    // Frame 3, dim 4 of segment 1 and frame 2, dim 7 of segment 2, normalised by hand.
+    EXPECT_NEAR(b.first.x0[r][3][4].item<float>(), (s.frame(3, data.dim)[4] - data.mean[4]) / data.std[4], 1e-5);
+    EXPECT_NEAR(b.second.x0[r][2][7].item<float>(),
+                (s.frame(n1 + 2, data.dim)[7] - data.mean[7]) / data.std[7], 1e-5);
+    if (n1 < b.first.x0.size(1)) EXPECT_EQ(b.first.x0[r][n1].abs().sum().item<float>(), 0.f);  // padding
+    EXPECT_TRUE(b.first.texts[size_t(r)] == "move forward" || b.first.texts[size_t(r)] == "forward motion");
+  }
+}
+
+TEST(TrainingSet, PhrasingsAreDrawnAtRandom) {
+  Dataset data = synthetic_dataset(1, 2);
+  TrainingSet set(data, SampleSource::Pairs, 0);
+  TrainRng rng(0);
+  std::set<std::string> seen;
+  for (int step = 0; step < 20; ++step)
+    for (const auto& t : set.batch(step, 2, rng).first.texts) seen.insert(t);
+  EXPECT_EQ(seen, (std::set<std::string>{"move forward", "forward motion"}));
+}
+
+TEST(TrainingSet, ClipsGiveOnlyFirstSegmentsAndBothMixes) {
+  Dataset data = synthetic_dataset(2, 2);
+  TrainRng rng(0);
+  TrainingSet clips(data, SampleSource::Clips, 0);
+  EXPECT_EQ(clips.size(), 4);
+  EXPECT_EQ(clips.batch(0, 4, rng).second.rows(), 0);
+  TrainingSet both(data, SampleSource::Both, 0);
+  EXPECT_EQ(both.size(), 8);
+  int64_t pairs = 0;
+  for (int step = 0; step < 2; ++step) pairs += both.batch(step, 4, rng).second.rows();
+  EXPECT_EQ(pairs, 4);  // one epoch of 8 samples holds the 4 pairs
+}
+
+TEST(TrainingSet, NoTrainSamplesIsAClearError) {
+  Dataset data = synthetic_dataset(1, 1);
+  for (auto& s : data.pairs) s.split = Split::Test;
+  try {
+    TrainingSet set(data, SampleSource::Pairs, 0);
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("no pairs"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace pcmdm

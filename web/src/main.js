@@ -1,0 +1,203 @@
+// The pcmdm viewer: type the next action, the server generates it conditioned on the motion so
+// far (a streaming session), and the player carries on through the new segment.
+import * as api from './api.js';
+import { Motion } from './motion.js';
+import { SkeletonView } from './skeleton_view.js';
+import { Timeline } from './timeline.js';
+
+const $ = (id) => document.getElementById(id);
+
+const state = {
+  model: null,
+  session: null,     // the session document (settings, id)
+  motion: null,      // Motion
+  events: null,      // EventSource
+  frame: 0,          // fractional, advanced by the clock while playing
+  playing: true,
+  pending: null,     // {text, n_frames} while a segment is generated
+};
+
+const view = new SkeletonView($('scene'));
+const timeline = new Timeline($('timeline'), $('segment-list'), (f) => seek(f));
+
+function showError(message) {
+  $('error').hidden = !message;
+  $('error').textContent = message || '';
+}
+
+function showProgress(fraction, label) {
+  $('progress').hidden = fraction === null;
+  $('progress-bar').style.width = `${Math.round(100 * (fraction || 0))}%`;
+  $('progress-label').textContent = label || '';
+}
+
+function seek(frame) {
+  state.frame = frame;
+  drawFrame();
+}
+
+function setPlaying(playing) {
+  state.playing = playing;
+  $('play-button').textContent = playing ? '⏸' : '▶';
+}
+
+function refreshTimeline() {
+  const m = state.motion;
+  timeline.update(m ? m.segments : [], m ? m.nFrames : 0, state.pending, seek);
+  const has = m && m.nFrames > 0;
+  $('download-bvh').classList.toggle('disabled', !has);
+  $('download-json').disabled = !has;
+  $('overlay-hint').hidden = has || state.pending !== null;
+}
+
+function drawFrame() {
+  const m = state.motion;
+  const total = m ? m.nFrames : 0;
+  const f = Math.min(Math.floor(state.frame), Math.max(total - 1, 0));
+  const counter = $('frame-counter');
+  counter.dataset.frame = String(f);
+  if (!m || total === 0) {
+    counter.textContent = 'frame 0 / 0';
+    return;
+  }
+  const s = m.segmentAt(f);
+  view.showFrame(m, f);
+  timeline.showFrame(f, s);
+  counter.textContent = `frame ${f + 1} / ${total} · ${(f / m.fps).toFixed(2)} s · ${m.segments[s].text}`;
+}
+
+async function newSession() {
+  if (state.events) state.events.close();
+  const settings = { sampler: $('setting-sampler').value };
+  const steps = parseInt($('setting-steps').value, 10);
+  if (steps > 0) settings.steps = steps;
+  const revise = parseInt($('setting-revise').value, 10);
+  if (revise > 0) settings.revise_frames = revise;
+  const seed = $('setting-seed').value;
+  if (seed !== '') settings.seed = parseInt(seed, 10);
+  const doc = await api.createSession(settings);
+  state.session = doc;
+  state.motion = new Motion(doc);
+  state.frame = 0;
+  view.setSkeleton(state.motion);
+  view.setPath(state.motion);
+  $('download-bvh').href = api.bvhUrl(doc.id);
+  $('session-info').textContent = `session ${doc.id.slice(0, 8)} · ${doc.sampler} · ${doc.steps} steps · seed ${doc.seed}`;
+  state.events = api.followEvents(doc.id, onEvent);
+  refreshTimeline();
+  drawFrame();
+}
+
+function onEvent(name, data) {
+  if (name === 'queued') showProgress(0, data.waiting > 0 ? 'waiting for a turn…' : 'starting…');
+  if (name === 'progress') showProgress(data.step / data.total, `denoising step ${data.step} / ${data.total}`);
+}
+
+async function addPrompt(text, seconds) {
+  if (!state.session) await newSession();
+  state.pending = { text, n_frames: Math.round(seconds * state.model.fps) };
+  $('add-button').disabled = true;
+  showError(null);
+  showProgress(0, 'sending…');
+  refreshTimeline();
+  try {
+    let doc;
+    try {
+      doc = await api.appendPrompt(state.session.id, text, seconds);
+    } catch (e) {
+      if (e.status !== 404) throw e;
+      await newSession();  // the session expired while idle: start again from here
+      showError('The previous session had expired; started a new one.');
+      doc = await api.appendPrompt(state.session.id, text, seconds);
+    }
+    state.motion.merge(doc);
+    view.setPath(state.motion);
+    // Carry on playing a second before the new segment, to show the transition.
+    const first = doc.segments[doc.segments.length - 1].first_frame;
+    state.frame = Math.max(0, first - state.motion.fps);
+    setPlaying(true);
+    $('prompt-text').value = '';
+  } catch (e) {
+    showError(e.message);
+  } finally {
+    state.pending = null;
+    $('add-button').disabled = false;
+    showProgress(null);
+    refreshTimeline();
+    drawFrame();
+  }
+}
+
+function download(name, text, type) {
+  const a = document.createElement('a');
+  a.href = URL.createObjectURL(new Blob([text], { type }));
+  a.download = name;
+  document.body.append(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(a.href), 10000);
+}
+
+function describeModel(m) {
+  const arch = m.architecture === 'pcmdm' ? `PCMDM (past ${m.past_frames} frames)` : 'MDM';
+  $('model-info').textContent =
+    `${arch} · ${m.n_joints} joints · ${m.fps} fps · segments ${m.min_seconds.toFixed(1)}–${m.max_seconds.toFixed(1)} s`;
+  const seconds = $('prompt-seconds');
+  seconds.min = m.min_seconds.toFixed(2);
+  seconds.max = m.max_seconds.toFixed(2);
+  seconds.value = Math.min(2, m.max_seconds).toFixed(1);
+  $('setting-steps').value = m.limits.default_steps;
+  $('setting-steps').max = m.limits.max_steps;
+  $('vocabulary').hidden = !m.vocabulary;
+  if (m.vocabulary) $('vocabulary-words').textContent = m.vocabulary.join(' · ');
+}
+
+function wireControls() {
+  $('prompt-form').addEventListener('submit', (e) => {
+    e.preventDefault();
+    const text = $('prompt-text').value.trim();
+    const seconds = parseFloat($('prompt-seconds').value);
+    if (text) addPrompt(text, seconds);
+  });
+  $('play-button').addEventListener('click', () => setPlaying(!state.playing));
+  $('new-session').addEventListener('click', () => newSession().catch((e) => showError(e.message)));
+  $('download-json').addEventListener('click', () => {
+    if (state.motion) download(`pcmdm-${state.session.id.slice(0, 8)}.json`, JSON.stringify(state.motion.toJSON()),
+      'application/json');
+  });
+  window.addEventListener('keydown', (e) => {
+    if (e.target.tagName === 'INPUT' || e.target.tagName === 'SELECT') return;
+    if (e.code === 'Space') { e.preventDefault(); setPlaying(!state.playing); }
+    if (e.code === 'ArrowRight') { setPlaying(false); seek(Math.floor(state.frame) + 1); }
+    if (e.code === 'ArrowLeft') { setPlaying(false); seek(Math.max(0, Math.floor(state.frame) - 1)); }
+  });
+}
+
+let last = performance.now();
+function tick(now) {
+  const dt = Math.min((now - last) / 1000, 0.1);
+  last = now;
+  const m = state.motion;
+  if (state.playing && m && m.nFrames > 0) {
+    state.frame += dt * m.fps;
+    if (state.frame >= m.nFrames) state.frame = 0;  // loop
+    drawFrame();
+  }
+  view.render();
+  requestAnimationFrame(tick);
+}
+
+async function start() {
+  wireControls();
+  requestAnimationFrame(tick);
+  try {
+    state.model = await api.getModel();
+    describeModel(state.model);
+    await newSession();
+    document.body.dataset.ready = 'true';
+  } catch (e) {
+    showError(e.message);
+  }
+}
+
+start();

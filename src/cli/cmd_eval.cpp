@@ -7,7 +7,7 @@
 
 #include "cli/command.h"
 #include "cli/device.h"
-#include "cli/threads.h"
+#include "train/cpu_threads.h"
 #include "data/dataset_file.h"
 #include "eval/protocol.h"
 #include "util/error.h"
@@ -40,7 +40,7 @@ std::vector<std::string> parse_variants(const std::string& text) {
 }
 
 void run(EvalArgs a) {
-  configure_threads();
+  configure_cpu_threads();
   const torch::Device device = parse_device(a.device);
   check_input(a.stream == "pairs" || a.stream == "mixed" || a.stream == "both", "--stream",
               "expected pairs, mixed or both");

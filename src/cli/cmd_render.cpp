@@ -35,12 +35,21 @@ void setup(CLI::App& app) {
   sub->add_option("input", a->input, "An OUT_DIR of 'pcmdm generate' or a joints.npy (T x J x 3, metres, Y-up)")
       ->required();
   sub->add_option("--out", a->out, "Write one file instead; its extension picks the format: .png, .gif or .mp4");
-  sub->add_option("--width", a->options.image_width, "Width of motion.png in pixels")->capture_default_str();
-  sub->add_option("--panels", a->options.strip_panels, "Frames in motion.png's strip (0: none)")->capture_default_str();
-  sub->add_option("--gif-size", a->options.gif_size, "motion.gif is N x N pixels")->capture_default_str();
-  sub->add_option("--gif-step", a->options.gif_frame_step, "Show every Nth frame in the GIF (0: auto, <= 30 fps)")
+  sub->add_option("--width", a->options.image_width, "Width of motion.png in pixels")
+      ->check(CLI::Range(200, 8000))
       ->capture_default_str();
-  sub->add_option("--video-size", a->options.video_size, "motion.mp4 is N x N pixels")->capture_default_str();
+  sub->add_option("--panels", a->options.strip_panels, "Frames in motion.png's strip (0: none)")
+      ->check(CLI::Range(0, 100))
+      ->capture_default_str();
+  sub->add_option("--gif-size", a->options.gif_size, "motion.gif is N x N pixels")
+      ->check(CLI::Range(32, 2048))
+      ->capture_default_str();
+  sub->add_option("--gif-step", a->options.gif_frame_step, "Show every Nth frame in the GIF (0: auto, <= 30 fps)")
+      ->check(CLI::Range(0, 1000))
+      ->capture_default_str();
+  sub->add_option("--video-size", a->options.video_size, "motion.mp4 is N x N pixels (even)")
+      ->check(CLI::Range(32, 4096))
+      ->capture_default_str();
   sub->add_flag("--no-mp4", a->no_mp4, "Do not write motion.mp4 even when ffmpeg is available");
   sub->callback([a] { run_render(*a); });
 }

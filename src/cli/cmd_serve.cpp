@@ -9,7 +9,7 @@
 
 #include "cli/command.h"
 #include "cli/device.h"
-#include "cli/threads.h"
+#include "train/cpu_threads.h"
 #include "serve/motion_server.h"
 #include "util/error.h"
 #include "util/interrupt.h"
@@ -30,7 +30,7 @@ void run_serve(ServeArgs a) {
               "must be between 1 and --max-steps");
   check_input(a.idle_minutes > 0, "--session-idle-minutes", "must be positive");
   l.session_idle_seconds = a.idle_minutes * 60;
-  configure_threads();
+  configure_cpu_threads();
   MotionModel model = MotionModel::load(a.model, parse_device(a.device));
   a.options.web_root = find_web_root(a.web_root);
   if (!a.quiet) a.options.log = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };

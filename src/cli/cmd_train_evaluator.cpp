@@ -5,7 +5,7 @@
 
 #include "cli/command.h"
 #include "cli/device.h"
-#include "cli/threads.h"
+#include "train/cpu_threads.h"
 #include "data/dataset_file.h"
 #include "eval/evaluator_training.h"
 #include "util/atomic_file.h"
@@ -26,14 +26,14 @@ void print_retrieval(const nlohmann::json& r) {
   for (const char* set : {"pairs", "clips"}) {
     if (!r.contains(set)) continue;
     const auto& s = r[set];
-    std::printf("test retrieval (%s, %d samples, pools of 32): R@1 %.3f  R@2 %.3f  R@3 %.3f  (chance %.3f / %.3f)\n",
+    std::printf("test retrieval (%s, %d samples, pools of 32): R@1 %.3f  R@2 %.3f  R@3 %.3f  (chance with 32 distinct texts: %.3f / %.3f)\n",
                 set, s["count"].get<int>(), s["top1"].get<double>(), s["top2"].get<double>(),
                 s["top3"].get<double>(), 1.0 / 32, 3.0 / 32);
   }
 }
 
 void run(TrainEvaluatorArgs a) {
-  configure_threads();
+  configure_cpu_threads();
   a.options.device = parse_device(a.device);
   a.options.config = MotionClipConfig::preset(a.size, "--size");
   if (!a.config_file.empty()) {

@@ -1,6 +1,8 @@
 // The Bandai Namco Research Motion dataset: ds1/ and ds2/, each with cfg/content_label.txt,
 // cfg/style_label.txt and data/<stem>.bvh + data/<stem>.json {"content": i, "style": j}.
 #include <algorithm>
+#include <cctype>
+#include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 

@@ -2,6 +2,8 @@
 // texts from FILE ("<stem>\t<text>" lines, one phrasing each) or from <stem>.txt beside the file
 // (one phrasing per line; HumanML3D's "text#tokens#from#to" lines keep the text before '#').
 #include <algorithm>
+#include <cctype>
+#include <cmath>
 #include <filesystem>
 #include <map>
 

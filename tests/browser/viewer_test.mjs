@@ -71,7 +71,8 @@ try {
   }
   check(seen.size >= 3, `the frame counter did not move: ${[...seen]}`);
 
-  // The canvas is not blank: many pixels differ from the background, in several colours.
+  // The canvas is not blank: the skeleton is drawn in its segment's (saturated) colour, while the
+  // background, floor and grid are grey.
   const pixels = await page.evaluate(() => {
     const src = document.getElementById('scene');
     const c = document.createElement('canvas');
@@ -80,16 +81,16 @@ try {
     const g = c.getContext('2d');
     g.drawImage(src, 0, 0, c.width, c.height);
     const d = g.getImageData(0, 0, c.width, c.height).data;
-    let differing = 0;
-    const colours = new Set();
+    let coloured = 0, lit = 0;
     for (let i = 0; i < d.length; i += 4) {
-      if (Math.abs(d[i] - 0x16) + Math.abs(d[i + 1] - 0x19) + Math.abs(d[i + 2] - 0x1d) > 24) ++differing;
-      colours.add((d[i] >> 4) * 256 + (d[i + 1] >> 4) * 16 + (d[i + 2] >> 4));
+      const hi = Math.max(d[i], d[i + 1], d[i + 2]), lo = Math.min(d[i], d[i + 1], d[i + 2]);
+      if (hi - lo > 60) ++coloured;
+      if (hi > 0x30) ++lit;
     }
-    return { differing, total: d.length / 4, colours: colours.size };
+    return { coloured, lit, total: d.length / 4 };
   });
-  check(pixels.differing > 0.002 * pixels.total && pixels.colours > 8,
-    `the 3D view looks blank: ${JSON.stringify(pixels)}`);
+  check(pixels.coloured > 0.002 * pixels.total, `no skeleton in the 3D view: ${JSON.stringify(pixels)}`);
+  check(pixels.lit > 0.01 * pixels.total, `the 3D view looks blank: ${JSON.stringify(pixels)}`);
 
   // Scrubbing: a click at the timeline's middle lands on the middle frame.
   await page.click('#play-button');
@@ -117,7 +118,7 @@ try {
   await page.waitForTimeout(300);
   await page.screenshot({ path: path.join(outDir, 'viewer.png') });
   check(errors.length === 0, `the page reported errors:\n${errors.join('\n')}`);
-  console.log(`viewer test passed: 2 segments, frames seen ${[...seen].join(',')}, ${pixels.differing} drawn pixels; ` +
+  console.log(`viewer test passed: 2 segments, frames seen ${[...seen].join(',')}, ${pixels.coloured} skeleton pixels; ` +
     `screenshot ${path.join(outDir, 'viewer.png')}`);
 } catch (e) {
   failed = true;

@@ -36,9 +36,13 @@ function seek(frame) {
   drawFrame();
 }
 
+const PAUSE_ICON = '<svg viewBox="0 0 16 16" width="14" height="14"><rect x="3" y="2" width="3.5" height="12" fill="currentColor"/><rect x="9.5" y="2" width="3.5" height="12" fill="currentColor"/></svg>';
+const PLAY_ICON = '<svg viewBox="0 0 16 16" width="14" height="14"><path d="M4 2 L14 8 L4 14 Z" fill="currentColor"/></svg>';
+
 function setPlaying(playing) {
   state.playing = playing;
-  $('play-button').textContent = playing ? '⏸' : '▶';
+  $('play-button').innerHTML = playing ? PAUSE_ICON : PLAY_ICON;
+  $('play-button').setAttribute('aria-label', playing ? 'pause' : 'play');
 }
 
 function refreshTimeline() {
@@ -94,13 +98,14 @@ function onEvent(name, data) {
 }
 
 async function addPrompt(text, seconds) {
-  if (!state.session) await newSession();
+  if (!state.model) return showError('Not connected to the server; reload the page.');
   state.pending = { text, n_frames: Math.round(seconds * state.model.fps) };
   $('add-button').disabled = true;
   showError(null);
   showProgress(0, 'sending…');
   refreshTimeline();
   try {
+    if (!state.session) await newSession();
     let doc;
     try {
       doc = await api.appendPrompt(state.session.id, text, seconds);
@@ -189,6 +194,7 @@ function tick(now) {
 
 async function start() {
   wireControls();
+  setPlaying(true);
   requestAnimationFrame(tick);
   try {
     state.model = await api.getModel();

@@ -7,6 +7,28 @@ import { segmentColor } from './motion.js';
 
 const UP = new THREE.Vector3(0, 1, 0);
 
+// The floor: a plane textured with 0.5 m cells (a texture rather than grid lines, which some
+// software rasterisers drop when a line reaches behind the camera).
+function groundGrid(renderer) {
+  const size = 64;
+  const canvas = document.createElement('canvas');
+  canvas.width = canvas.height = size;
+  const g = canvas.getContext('2d');
+  g.fillStyle = '#1c2025';
+  g.fillRect(0, 0, size, size);
+  g.fillStyle = '#3c4550';
+  g.fillRect(0, 0, size, 2);
+  g.fillRect(0, 0, 2, size);
+  const texture = new THREE.CanvasTexture(canvas);
+  texture.wrapS = texture.wrapT = THREE.RepeatWrapping;
+  texture.repeat.set(120, 120);  // 60 m / 0.5 m cells
+  texture.anisotropy = renderer.capabilities.getMaxAnisotropy();
+  texture.colorSpace = THREE.SRGBColorSpace;
+  const floor = new THREE.Mesh(new THREE.PlaneGeometry(60, 60), new THREE.MeshBasicMaterial({ map: texture }));
+  floor.rotation.x = -Math.PI / 2;
+  return floor;
+}
+
 export class SkeletonView {
   constructor(canvas) {
     this.canvas = canvas;
@@ -17,7 +39,7 @@ export class SkeletonView {
     this.scene.background = new THREE.Color('#16191d');
     this.scene.fog = new THREE.Fog('#16191d', 12, 30);
     this.camera = new THREE.PerspectiveCamera(40, 1, 0.05, 100);
-    this.camera.position.set(2.6, 1.7, 3.6);
+    this.camera.position.set(2.2, 1.5, 3.0);
     this.controls = new OrbitControls(this.camera, canvas);
     this.controls.target.set(0, 0.9, 0);
     this.controls.enableDamping = true;
@@ -27,13 +49,12 @@ export class SkeletonView {
     const sun = new THREE.DirectionalLight('#ffffff', 2.0);
     sun.position.set(3, 6, 4);
     this.scene.add(sun);
-    const grid = new THREE.GridHelper(40, 80, '#3b444f', '#2a3038');
-    this.scene.add(grid);
+    this.scene.add(groundGrid(this.renderer));
 
     this.shadow = new THREE.Mesh(new THREE.CircleGeometry(0.35, 32),
       new THREE.MeshBasicMaterial({ color: '#000000', transparent: true, opacity: 0.35, depthWrite: false }));
     this.shadow.rotation.x = -Math.PI / 2;
-    this.shadow.position.y = 0.002;
+    this.shadow.position.y = 0.003;
     this.scene.add(this.shadow);
 
     this.material = new THREE.MeshStandardMaterial({ color: segmentColor(0), roughness: 0.55, metalness: 0.05 });
@@ -85,7 +106,7 @@ export class SkeletonView {
     const c = new THREE.Color();
     for (let t = 0; t < motion.nFrames; ++t) {
       motion.position(t, 0, this._a);
-      positions.push(this._a.x, 0.004, this._a.z);
+      positions.push(this._a.x, 0.005, this._a.z);
       c.set(segmentColor(motion.segmentAt(t)));
       colors.push(c.r, c.g, c.b);
     }
@@ -121,11 +142,11 @@ export class SkeletonView {
         this.controls.target.add(delta);
       } else {  // a jump (scrubbing): re-centre
         this.controls.target.set(root.x, 0.9, root.z);
-        this.camera.position.set(root.x + 2.6, 1.7, root.z + 3.6);
+        this.camera.position.set(root.x + 2.2, 1.5, root.z + 3.0);
       }
     } else {
       this.controls.target.set(root.x, 0.9, root.z);
-      this.camera.position.set(root.x + 2.6, 1.7, root.z + 3.6);
+      this.camera.position.set(root.x + 2.2, 1.5, root.z + 3.0);
     }
     this.lastRoot = root;
   }

@@ -2,7 +2,7 @@
 # Installs the Debian 12 packages pcmdm needs, only those that are missing. Idempotent.
 # Usage: scripts/setup.sh [--with-blender] [--with-chromium]
 set -euo pipefail
-packages=(build-essential cmake pkg-config ccache libtorch-dev libopenblas0-pthread libopenblas-dev
+packages=(build-essential cmake pkg-config ccache libtorch-dev libopenblas0-pthread libopenblas-dev libstb-dev fonts-dejavu-core
           nlohmann-json3-dev libcli11-dev libzip-dev zlib1g-dev libpng-dev libgif-dev
           libcpp-httplib-dev libgtest-dev libbenchmark-dev)
 for arg in "$@"; do

@@ -72,7 +72,7 @@ void setup(CLI::App& app) {
   sub->add_option("--seed", a->options.seed, "Random seed")->capture_default_str();
   sub->add_option("--device", a->device, "cpu or cuda")->capture_default_str();
   sub->add_option("--out", a->out, "Output folder")->required();
-  sub->add_flag("--render", a->render, "Also write motion.png, motion_strip.png and motion.gif");
+  sub->add_flag("--render", a->render, "Also write motion.png (overview + frame strip), motion.gif, and motion.mp4 when ffmpeg is installed");
   sub->add_flag("--quiet", a->quiet, "No progress output");
   sub->callback([a] { run_generate(*a); });
 }

@@ -19,7 +19,7 @@ namespace pcmdm::cli {
 namespace {
 
 struct TrainArgs {
-  std::string data, out, config_file, arch, history, samples, device = "cpu", threads = "torch";
+  std::string data, out, config_file, arch, history, samples, device = "cpu", threads = "blas";
   int64_t steps = 0, save_every = 0;
   int batch = 0;
   double lr = 0, weight_decay = 0, grad_clip = 0, text_drop = 0;
@@ -101,6 +101,7 @@ std::string describe(const RunConfig& c) {
 void run_train(const TrainArgs& a) {
   check_input(file_exists(a.data), a.data, "no such data file (make one with pcmdm prepare)");
   if (!a.config_file.empty()) check_input(file_exists(a.config_file), a.config_file, "no such config file");
+  apply_flags(RunConfig{}, a);  // bad flag values fail before the data set loads
   const torch::Device device = parse_device(a.device);
   const std::string threads = configure_cpu_threads(parse_cpu_thread_policy(a.threads, "--threads"));
   const Dataset dataset = load_dataset(a.data);
@@ -160,7 +161,7 @@ void setup(CLI::App& app) {
   o["--save-every"] = sub->add_option("--save-every", a->save_every, "Checkpoint every N steps (default 1000)");
   o["--seed"] = sub->add_option("--seed", a->seed, "Random seed (default 0)");
   sub->add_option("--device", a->device, "cpu or cuda")->capture_default_str();
-  sub->add_option("--threads", a->threads, "CPU cores: torch (torch threads, OpenBLAS 1), blas, or stock")
+  sub->add_option("--threads", a->threads, "CPU cores: blas (OpenBLAS threads, torch 1), torch (torch threads, OpenBLAS 1) or stock")
       ->capture_default_str();
   sub->add_flag("--resume", a->resume, "Continue the run in --out from its newest valid checkpoint");
   sub->add_flag("--quiet", a->quiet, "No progress output");

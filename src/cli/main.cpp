@@ -31,8 +31,14 @@ int main(int argc, char** argv) {
   pcmdm::cli::setup_all_commands(app);
   try {
     app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
+  } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);  // prints the message
+    return 2;     // a bad flag is bad input
+
   } catch (const pcmdm::Error& e) {
     std::fprintf(stderr, "pcmdm: error: %s\n", e.what());
     return e.kind() == pcmdm::ErrorKind::BadInput ? 2 : 1;

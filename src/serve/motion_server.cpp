@@ -176,7 +176,8 @@ struct MotionServer::Impl {
     const int index = session->n_segments();
     auto ticket = admit();
     EventLog& events = session->events();
-    events.publish("queued", dump_json({{"segment", index}, {"waiting", gate.waiting()}}));
+    const int ahead = gate.running() + gate.waiting() - 1;  // jobs before this one
+    events.publish("queued", dump_json({{"segment", index}, {"jobs_ahead", ahead}}));
     ticket->wait_turn();
     const auto t0 = Clock::now();
     int first_changed = 0;

@@ -60,7 +60,7 @@ using render::Image;
 using render::Vec2;
 
 struct Plot {
-  int left = 78, right = 24, top = 44, bottom = 52;
+  int left = 78, right = 24, top = 60, bottom = 52;
   int width = 880, height = 480;
   double x_max = 1, y_lo = -2, y_hi = 0;  // y in log10 units
   Vec2 at(double step, double loss) const {
@@ -85,13 +85,14 @@ double nice_step(double range, int target_ticks) {
 
 void draw_axes(Image& img, const Plot& p, const std::string& title) {
   const Color grid{225, 228, 234}, ink{60, 64, 72};
-  for (int decade = int(p.y_lo); decade <= int(p.y_hi); ++decade) {
+  const bool narrow = p.y_hi - p.y_lo < 0.7;  // less than a decade shown: label every line
+  for (int decade = int(std::floor(p.y_lo)); decade <= int(std::ceil(p.y_hi)); ++decade) {
     for (int m = 1; m <= 9; ++m) {
-      const double v = m * std::pow(10.0, decade);
-      if (std::log10(v) > p.y_hi + 1e-9) break;
+      const double v = m * std::pow(10.0, decade), lv = std::log10(v);
+      if (lv < p.y_lo - 1e-9 || lv > p.y_hi + 1e-9) continue;
       const double y = p.at(0, v).y;
       draw_line(img, {double(p.left), y}, {double(p.width - p.right), y}, m == 1 ? 1.2 : 0.6, grid);
-      if (m == 1 || (p.y_hi - p.y_lo <= 2 && (m == 2 || m == 5))) {
+      if (m == 1 || m == 2 || m == 5 || narrow) {
         const std::string label = tick_label(v);
         render::draw_text(img, p.left - 8 - render::text_width(label, 13), y - 8, label, 13, ink);
       }
@@ -107,9 +108,9 @@ void draw_axes(Image& img, const Plot& p, const std::string& title) {
   draw_line(img, {double(p.left), double(p.height - p.bottom)},
             {double(p.width - p.right), double(p.height - p.bottom)}, 1.2, ink);
   draw_line(img, {double(p.left), double(p.top)}, {double(p.left), double(p.height - p.bottom)}, 1.2, ink);
-  render::draw_text(img, p.left, 12, title, 16, ink, true);
+  render::draw_text(img, p.left, 8, title, 16, ink, true);
   render::draw_text(img, (p.width - render::text_width("step", 13)) / 2, p.height - 22, "step", 13, ink);
-  render::draw_text(img, 8, p.top - 22, "loss (Eq. 7, log scale)", 13, ink);
+  render::draw_text(img, 8, p.top - 24, "loss (Eq. 7, log scale)", 13, ink);
 }
 
 }  // namespace
@@ -123,14 +124,20 @@ void plot_loss_curve(const std::vector<LossRecord>& records, const std::string& 
   if (!finite.empty()) {
     double lo = finite[0].loss, hi = lo;
     for (const auto& r : finite) lo = std::min(lo, r.loss), hi = std::max(hi, r.loss);
-    p.y_lo = std::floor(std::log10(lo));
-    p.y_hi = std::max(std::ceil(std::log10(hi)), p.y_lo + 1);
+    const double pad = 0.04 * std::max(std::log10(hi / lo), 0.25);  // a little air above and below
+    p.y_lo = std::log10(lo) - pad;
+    p.y_hi = std::log10(hi) + pad;
+    if (p.y_hi - p.y_lo < 0.3) {  // a flat curve still gets a readable axis
+      const double mid = 0.5 * (p.y_lo + p.y_hi);
+      p.y_lo = mid - 0.15;
+      p.y_hi = mid + 0.15;
+    }
     p.x_max = std::max<double>(1, double(finite.back().step));
   }
   draw_axes(img, p, title);
   if (!finite.empty()) {
     const size_t stride = std::max<size_t>(1, finite.size() / 2000);  // about two points per pixel
-    const size_t window = std::max<size_t>(1, finite.size() / 40);
+    const size_t window = std::max<size_t>(1, finite.size() / 20);
     std::vector<Vec2> raw, mean;
     double sum = 0;
     for (size_t i = 0; i < finite.size(); ++i) {
@@ -145,7 +152,7 @@ void plot_loss_curve(const std::vector<LossRecord>& records, const std::string& 
     char last[96];
     std::snprintf(last, sizeof last, "step %lld: mean loss %.4g", static_cast<long long>(finite.back().step),
                   sum / double(std::min(finite.size(), window)));
-    render::draw_text(img, p.width - p.right - render::text_width(last, 13), 16, last, 13, {60, 64, 72});
+    render::draw_text(img, p.width - p.right - render::text_width(last, 13), 10, last, 13, {60, 64, 72});
   }
   render::write_png(png_path, img);
 }

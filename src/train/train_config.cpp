@@ -151,21 +151,25 @@ nlohmann::json read_json_file(const std::string& path) {
 }
 
 std::string resume_conflict(const RunConfig& stored, const RunConfig& resumed) {
+  // The first key whose value differs, named: "lr: the run has 0.0001, this command asks for 0.01".
   auto differs = [](const nlohmann::json& a, const nlohmann::json& b, const std::string& what) {
     if (a == b) return std::string();
-    return what + " differs: the run has " + a.dump() + ", this command asks for " + b.dump();
+    for (const auto& [key, v] : a.items())
+      if (!b.contains(key) || b.at(key) != v)
+        return what + " \"" + key + "\" differs: the run has " + v.dump() + ", this command asks for " +
+               (b.contains(key) ? b.at(key).dump() : std::string("none"));
+    return what + " differs";
   };
   nlohmann::json a = stored.train.to_json(), b = resumed.train.to_json();
   for (const char* free_key : {"steps", "save_every", "keep_checkpoints"}) {
     a.erase(free_key);
     b.erase(free_key);
   }
-  for (const auto& d : {differs(stored.denoiser.to_json(), resumed.denoiser.to_json(), "the denoiser config"),
-                        differs(stored.text_encoder.to_json(), resumed.text_encoder.to_json(),
-                                "the text encoder config"),
-                        differs(a, b, "the training options"),
-                        differs(stored.data.value("fingerprint", ""), resumed.data.value("fingerprint", ""),
-                                "the data set (fingerprint)")})
+  const nlohmann::json data_a = {{"fingerprint", stored.data.value("fingerprint", "")}},
+                       data_b = {{"fingerprint", resumed.data.value("fingerprint", "")}};
+  for (const auto& d : {differs(stored.denoiser.to_json(), resumed.denoiser.to_json(), "denoiser config"),
+                        differs(stored.text_encoder.to_json(), resumed.text_encoder.to_json(), "text encoder config"),
+                        differs(a, b, "training option"), differs(data_a, data_b, "data set")})
     if (!d.empty()) return d;
   return "";
 }

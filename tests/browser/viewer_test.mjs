@@ -1,7 +1,8 @@
 // Browser test of the viewer served by `pcmdm serve`, in headless Chromium driven by
 // playwright-core: open the page, add two prompts, see the animation advance and the canvas drawn,
 // download the BVH, and take a screenshot.
-//   node viewer_test.mjs URL OUT_DIR [--shot-only]
+//   node viewer_test.mjs URL OUT_DIR ["text:seconds" ...]   (default: "walk forward:1" "turn left:0.8")
+// SHOT_AT=0.4 pauses at 40% of the timeline for the screenshot (default: wherever it is playing).
 // Exit 0 = pass, 1 = fail (the reason on stderr). Needs /usr/bin/chromium (or $CHROMIUM) and
 // web/node_modules/playwright-core (web/build.sh installs it).
 import fs from 'node:fs';
@@ -13,11 +14,15 @@ const here = path.dirname(fileURLToPath(import.meta.url));
 const playwright = path.join(here, '..', '..', 'web', 'node_modules', 'playwright-core', 'index.mjs');
 const { chromium } = await import(pathToFileURL(playwright).href);
 
-const [url, outDir] = process.argv.slice(2);
+const [url, outDir, ...promptArgs] = process.argv.slice(2);
 if (!url || !outDir) {
-  console.error('usage: node viewer_test.mjs URL OUT_DIR');
+  console.error('usage: node viewer_test.mjs URL OUT_DIR ["text:seconds" ...]');
   process.exit(2);
 }
+const prompts = (promptArgs.length ? promptArgs : ['walk forward:1', 'turn left:0.8']).map((a) => {
+  const i = a.lastIndexOf(':');
+  return { text: a.slice(0, i), seconds: Number(a.slice(i + 1)) };
+});
 fs.mkdirSync(outDir, { recursive: true });
 
 function check(condition, message) {
@@ -53,14 +58,15 @@ try {
     const error = await page.textContent('#error');
     check(!error, `adding "${text}" failed: ${error}`);
   };
-  await addPrompt('walk forward', 1.0, 1);
-  await addPrompt('turn left', 0.8, 2);
+  const model = await (await fetch(new URL('/api/model', url))).json();
+  for (let i = 0; i < prompts.length; ++i) await addPrompt(prompts[i].text, prompts[i].seconds, i + 1);
+  const frames = prompts.reduce((n, p) => n + Math.round(p.seconds * model.fps), 0);
   const timeline = await page.$$eval('#segments div', (ds) => ds.map((d) => [d.textContent, d.style.background]));
-  check(timeline.length === 2 && timeline[0][0] === 'walk forward' && timeline[1][0] === 'turn left',
+  check(timeline.length === prompts.length && timeline.every((t, i) => t[0] === prompts[i].text),
     `timeline shows ${JSON.stringify(timeline)}`);
-  check(timeline[0][1] !== timeline[1][1], 'the two segments have the same colour');
+  check(new Set(timeline.map((t) => t[1])).size === Math.min(prompts.length, 8), 'segments share a colour');
   const counter = await page.textContent('#frame-counter');
-  check(/\/ 54 /.test(counter), `frame counter says "${counter}", expected 54 frames`);
+  check(counter.includes(`/ ${frames} `), `frame counter says "${counter}", expected ${frames} frames`);
 
   // The animation advances: the frame counter moves by itself.
   const frameNow = () => page.$eval('#frame-counter', (e) => Number(e.dataset.frame));
@@ -97,7 +103,8 @@ try {
   const box = await (await page.$('#timeline')).boundingBox();
   await page.mouse.click(box.x + box.width * 0.5, box.y + box.height / 2);
   const mid = await frameNow();
-  check(Math.abs(mid - 27) <= 1, `scrubbing to the middle gave frame ${mid}, expected about 27`);
+  const half = Math.floor(frames / 2);
+  check(Math.abs(mid - half) <= 1, `scrubbing to the middle gave frame ${mid}, expected about ${half}`);
   await page.click('#play-button');
 
   // Download the BVH of the whole stream.
@@ -105,20 +112,24 @@ try {
   const bvhPath = path.join(outDir, 'viewer_download.bvh');
   await download.saveAs(bvhPath);
   const bvh = fs.readFileSync(bvhPath, 'utf8');
-  check(bvh.startsWith('HIERARCHY') && /Frames:\s*54\b/.test(bvh), `the downloaded BVH is wrong: ${bvh.slice(0, 80)}`);
+  check(bvh.startsWith('HIERARCHY') && new RegExp(`Frames:\\s*${frames}\\b`).test(bvh), `the downloaded BVH is wrong: ${bvh.slice(0, 80)}`);
 
   // Joints as JSON.
   const [json] = await Promise.all([page.waitForEvent('download'), page.click('#download-json')]);
   const jointsPath = path.join(outDir, 'viewer_download.json');
   await json.saveAs(jointsPath);
   const joints = JSON.parse(fs.readFileSync(jointsPath, 'utf8'));
-  check(joints.n_frames === 54 && joints.joints.length === 54 && joints.joints[0].length === joints.n_joints,
+  check(joints.n_frames === frames && joints.joints.length === frames && joints.joints[0].length === joints.n_joints,
     'the downloaded joints JSON is wrong');
 
+  if (process.env.SHOT_AT) {  // pause at this fraction of the timeline for the screenshot (docs)
+    await page.click('#play-button');
+    await page.mouse.click(box.x + box.width * Number(process.env.SHOT_AT), box.y + box.height / 2);
+  }
   await page.waitForTimeout(300);
   await page.screenshot({ path: path.join(outDir, 'viewer.png') });
   check(errors.length === 0, `the page reported errors:\n${errors.join('\n')}`);
-  console.log(`viewer test passed: 2 segments, frames seen ${[...seen].join(',')}, ${pixels.coloured} skeleton pixels; ` +
+  console.log(`viewer test passed: ${prompts.length} segments, frames seen ${[...seen].join(',')}, ${pixels.coloured} skeleton pixels; ` +
     `screenshot ${path.join(outDir, 'viewer.png')}`);
 } catch (e) {
   failed = true;

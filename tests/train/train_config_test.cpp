@@ -73,13 +73,14 @@ TEST(TrainConfig, ResumeMayExtendStepsButNotChangeTheRun) {
   EXPECT_EQ(resume_conflict(c, longer), "");
   RunConfig arch = c;
   arch.denoiser.past_frames = 0;
-  EXPECT_NE(resume_conflict(c, arch).find("denoiser config differs"), std::string::npos);
+  EXPECT_EQ(resume_conflict(c, arch), "denoiser config \"past_frames\" differs: the run has 5, this command asks for 0");
   RunConfig history = c;
   history.train.history = HistorySource::GroundTruth;
-  EXPECT_NE(resume_conflict(c, history).find("\"history\":\"gt\""), std::string::npos) << resume_conflict(c, history);
+  EXPECT_EQ(resume_conflict(c, history),
+            "training option \"history\" differs: the run has \"model\", this command asks for \"gt\"");
   RunConfig data2 = c;
   data2.data["fingerprint"] = "00000000";
-  EXPECT_NE(resume_conflict(c, data2).find("data set"), std::string::npos);
+  EXPECT_NE(resume_conflict(c, data2).find("data set \"fingerprint\" differs"), std::string::npos);
 }
 
 TEST(TrainConfig, ConfigThatCannotHoldTheDataIsRefused) {

@@ -202,7 +202,7 @@ TEST(Trainer, ResumingWithDifferentSettingsIsRefused) {
     t.resume();
     FAIL() << "expected a conflict";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("training options differ"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("training option \"lr\" differs"), std::string::npos) << e.what();
   }
   fs::remove_all(dir);
 }

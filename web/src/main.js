@@ -93,7 +93,7 @@ async function newSession() {
 }
 
 function onEvent(name, data) {
-  if (name === 'queued') showProgress(0, data.waiting > 0 ? 'waiting for a turn…' : 'starting…');
+  if (name === 'queued') showProgress(0, data.jobs_ahead > 0 ? `waiting for ${data.jobs_ahead} other job(s)…` : 'starting…');
   if (name === 'progress') showProgress(data.step / data.total, `denoising step ${data.step} / ${data.total}`);
 }
 

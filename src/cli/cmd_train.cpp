@@ -4,6 +4,8 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <map>
+#include <memory>
 
 #include "cli/command.h"
 #include "cli/device.h"
@@ -104,20 +106,23 @@ void run_train(const TrainArgs& a) {
   apply_flags(RunConfig{}, a);  // bad flag values fail before the data set loads
   const torch::Device device = parse_device(a.device);
   const std::string threads = configure_cpu_threads(parse_cpu_thread_policy(a.threads, "--threads"));
-  const Dataset dataset = load_dataset(a.data);
-  const RunConfig config = resolve_config(a, dataset);
-
-  Trainer trainer(dataset, config, a.out, device);
+  std::unique_ptr<Trainer> trainer;
+  RunConfig config;
+  {  // the trainer keeps its own normalised copy of the train split; the rest is freed here
+    const Dataset dataset = load_dataset(a.data);
+    config = resolve_config(a, dataset);
+    trainer = std::make_unique<Trainer>(dataset, config, a.out, device);
+  }
   auto say = [&](const std::string& line) {
     if (!a.quiet) std::fprintf(stderr, "%s\n", line.c_str());
   };
-  if (a.resume) trainer.resume(say);
-  else trainer.start();
+  if (a.resume) trainer->resume(say);
+  else trainer->start();
   say("pcmdm train: " + describe(config) + "; " + std::to_string(config.train.steps) + " steps on " +
       (device.is_cuda() ? "cuda" : "cpu (" + threads + ")"));
 
   install_interrupt_handler();
-  const int64_t first = trainer.step();
+  const int64_t first = trainer->step();
   Progress progress("train", std::max<int64_t>(1, config.train.steps - first), !a.quiet);
   double smoothed = -1;
   TrainCallbacks callbacks;
@@ -130,7 +135,7 @@ void run_train(const TrainArgs& a) {
                   r.loss, smoothed, steps_per_second);
     progress.update(r.step - first, extra);
   };
-  const TrainResult result = trainer.run(callbacks);
+  const TrainResult result = trainer->run(callbacks);
   if (result.status == TrainResult::Status::NonFinite) fail_internal(result.message);
   char line[160];
   std::snprintf(line, sizeof line, "loss (mean of the last steps) %.4f", result.recent_loss);

@@ -39,6 +39,18 @@ int64_t newest_checkpoint_step(const std::string& run_dir) {
   return std::stoll(name.substr(std::string("checkpoint-").size()));
 }
 
+// "the loss is NaN at step 5; training stopped without saving. The last good checkpoint (step 4)
+// is kept; ..."
+std::string non_finite_message(double loss, double grad_norm, int64_t step, int64_t good_step) {
+  const bool loss_bad = !std::isfinite(loss);
+  const double bad = loss_bad ? loss : grad_norm;
+  std::string m = std::string(loss_bad ? "the loss" : "the gradient") + " is " + (std::isnan(bad) ? "NaN" : "infinite") +
+                  " at step " + std::to_string(step) + "; training stopped without saving. ";
+  m += good_step >= 0 ? "The last good checkpoint (step " + std::to_string(good_step) + ") is kept"
+                      : std::string("No checkpoint was written yet");
+  return m + "; try a lower --lr or --grad-clip";
+}
+
 }  // namespace
 
 std::string dataset_fingerprint(const Dataset& d) {
@@ -209,14 +221,8 @@ TrainResult Trainer::run(const TrainCallbacks& callbacks) {
       grad_norm = clip_gradients();
     }
     if (!std::isfinite(value) || !std::isfinite(grad_norm)) {
-      const int64_t good = newest_checkpoint_step(run_dir_);
       result.status = TrainResult::Status::NonFinite;
-      result.message = std::string(std::isfinite(value) ? "the gradient" : "the loss") + " is " +
-                       (std::isnan(std::isfinite(value) ? grad_norm : value) ? "NaN" : "infinite") + " at step " +
-                       std::to_string(step) + "; training stopped without saving. " +
-                       (good >= 0 ? "The last good checkpoint (step " + std::to_string(good) + ") is kept"
-                                  : std::string("No checkpoint was written yet")) +
-                       "; try a lower --lr or --grad-clip";
+      result.message = non_finite_message(value, grad_norm, step, newest_checkpoint_step(run_dir_));
       break;
     }
     optimizer_->step();

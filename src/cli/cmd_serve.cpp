@@ -30,6 +30,8 @@ void run_serve(ServeArgs a) {
               "must be between 1 and --max-steps");
   check_input(a.idle_minutes > 0, "--session-idle-minutes", "must be positive");
   l.session_idle_seconds = a.idle_minutes * 60;
+  signal(SIGPIPE, SIG_IGN);
+  install_interrupt_handler();  // first: a Ctrl-C while the model loads still stops cleanly
   configure_cpu_threads();
   MotionModel model = MotionModel::load(a.model, parse_device(a.device));
   a.options.web_root = find_web_root(a.web_root);
@@ -40,12 +42,11 @@ void run_serve(ServeArgs a) {
               a.options.web_root.empty() ? "viewer files not found: API only, see --web-root"
                                          : ("viewer from " + a.options.web_root).c_str());
   std::fflush(stdout);
-  signal(SIGPIPE, SIG_IGN);
-  install_interrupt_handler();
   std::atomic<bool> done{false};
   std::thread watcher([&] {  // Ctrl-C: stop serving, end event streams, return cleanly
     while (!done && !interrupted()) std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    server.stop();
+    while (!done && !server.running()) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    if (!done) server.stop();  // once listening: a stop() before that would be lost
   });
   server.listen();
   done = true;

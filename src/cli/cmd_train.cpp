@@ -36,8 +36,10 @@ struct TrainArgs {
 RunConfig apply_flags(RunConfig c, const TrainArgs& a) {
   TrainOptions& t = c.train;
   if (a.given("--arch")) {
-    if (a.arch == "mdm") c.denoiser.past_frames = 0;
-    else if (c.denoiser.past_frames == 0) c.denoiser.past_frames = 5;  // the authors' h
+    if (a.arch == "mdm")
+      c.denoiser.past_frames = 0;
+    else if (c.denoiser.past_frames == 0)
+      c.denoiser.past_frames = 5;  // the authors' h
   }
   if (a.given("--steps")) t.steps = a.steps;
   if (a.given("--batch")) t.batch_size = a.batch;
@@ -93,10 +95,10 @@ RunConfig resolve_config(const TrainArgs& a, const Dataset& dataset) {
 std::string describe(const RunConfig& c) {
   const DenoiserConfig& d = c.denoiser;
   char s[256];
-  std::snprintf(s, sizeof s, "%s: latent %d, %d layers, %d heads, FF %d, h = %d; batch %d, lr %g, history %s, %s",
-                d.past_frames > 0 ? "PCMDM" : "MDM", d.latent_dim, d.num_layers, d.num_heads, d.ff_dim,
-                d.past_frames, c.train.batch_size, c.train.lr, history_name(c.train.history),
-                samples_name(c.train.samples));
+  std::snprintf(
+      s, sizeof s, "%s: latent %d, %d layers, %d heads, FF %d, h = %d; batch %d, lr %g, history %s, %s",
+      d.past_frames > 0 ? "PCMDM" : "MDM", d.latent_dim, d.num_layers, d.num_heads, d.ff_dim, d.past_frames,
+      c.train.batch_size, c.train.lr, history_name(c.train.history), samples_name(c.train.samples));
   return s;
 }
 
@@ -116,8 +118,10 @@ void run_train(const TrainArgs& a) {
   auto say = [&](const std::string& line) {
     if (!a.quiet) std::fprintf(stderr, "%s\n", line.c_str());
   };
-  if (a.resume) trainer->resume(say);
-  else trainer->start();
+  if (a.resume)
+    trainer->resume(say);
+  else
+    trainer->start();
   say("pcmdm train: " + describe(config) + "; " + std::to_string(config.train.steps) + " steps on " +
       (device.is_cuda() ? "cuda" : "cpu (" + threads + ")"));
 
@@ -131,8 +135,8 @@ void run_train(const TrainArgs& a) {
   callbacks.on_step = [&](const LossRecord& r, double steps_per_second) {
     smoothed = smoothed < 0 ? r.loss : 0.98 * smoothed + 0.02 * r.loss;
     char extra[128];
-    std::snprintf(extra, sizeof extra, "step %lld loss %.4f (avg %.4f) %.2f steps/s", static_cast<long long>(r.step),
-                  r.loss, smoothed, steps_per_second);
+    std::snprintf(extra, sizeof extra, "step %lld loss %.4f (avg %.4f) %.2f steps/s",
+                  static_cast<long long>(r.step), r.loss, smoothed, steps_per_second);
     progress.update(r.step - first, extra);
   };
   const TrainResult result = trainer->run(callbacks);
@@ -140,7 +144,8 @@ void run_train(const TrainArgs& a) {
   char line[160];
   std::snprintf(line, sizeof line, "loss (mean of the last steps) %.4f", result.recent_loss);
   progress.finish(line);
-  say(result.message + "; model in " + a.out + " (model.json, model.safetensors), loss curve " + a.out + "/loss.png");
+  say(result.message + "; model in " + a.out + " (model.json, model.safetensors), loss curve " + a.out +
+      "/loss.png");
   if (result.status == TrainResult::Status::Interrupted) std::exit(130);
 }
 
@@ -150,23 +155,30 @@ void setup(CLI::App& app) {
   auto& o = a->opts;
   sub->add_option("--data", a->data, "Prepared data set (.pcd, from pcmdm prepare)")->required();
   sub->add_option("--out", a->out, "Run folder: checkpoints, loss.csv, loss.png and the model")->required();
-  o["--config"] = sub->add_option("--config", a->config_file,
-                                  "JSON: DenoiserConfig keys (configs/*.json) or {\"denoiser\", \"text_encoder\", \"train\"}");
+  o["--config"] = sub->add_option(
+      "--config", a->config_file,
+      "JSON: DenoiserConfig keys (configs/*.json) or {\"denoiser\", \"text_encoder\", \"train\"}");
   o["--arch"] = sub->add_option("--arch", a->arch, "pcmdm (past-conditioned) or mdm (past_frames = 0)")
                     ->check(CLI::IsMember({"mdm", "pcmdm"}));
   o["--steps"] = sub->add_option("--steps", a->steps, "Total optimiser steps of the run (default 100000)");
   o["--batch"] = sub->add_option("--batch", a->batch, "Batch size in samples (default 32)");
   o["--lr"] = sub->add_option("--lr", a->lr, "AdamW learning rate (default 1e-4)");
   o["--weight-decay"] = sub->add_option("--weight-decay", a->weight_decay, "AdamW weight decay (default 0)");
-  o["--grad-clip"] = sub->add_option("--grad-clip", a->grad_clip, "Clip the gradient's global norm (default 0 = off)");
-  o["--text-drop"] = sub->add_option("--text-drop", a->text_drop, "Probability of training without text (CFG, default 0.1)");
-  o["--history"] = sub->add_option("--history", a->history, "Past frames of segment 2 from the model's prediction "
-                                                            "of segment 1 (model, default) or the ground truth (gt)");
-  o["--samples"] = sub->add_option("--samples", a->samples, "Train on pairs (default), single clips, or both");
-  o["--save-every"] = sub->add_option("--save-every", a->save_every, "Checkpoint every N steps (default 1000)");
+  o["--grad-clip"] =
+      sub->add_option("--grad-clip", a->grad_clip, "Clip the gradient's global norm (default 0 = off)");
+  o["--text-drop"] =
+      sub->add_option("--text-drop", a->text_drop, "Probability of training without text (CFG, default 0.1)");
+  o["--history"] = sub->add_option("--history", a->history,
+                                   "Past frames of segment 2 from the model's prediction "
+                                   "of segment 1 (model, default) or the ground truth (gt)");
+  o["--samples"] =
+      sub->add_option("--samples", a->samples, "Train on pairs (default), single clips, or both");
+  o["--save-every"] =
+      sub->add_option("--save-every", a->save_every, "Checkpoint every N steps (default 1000)");
   o["--seed"] = sub->add_option("--seed", a->seed, "Random seed (default 0)");
   sub->add_option("--device", a->device, "cpu or cuda")->capture_default_str();
-  sub->add_option("--threads", a->threads, "CPU cores: blas (OpenBLAS threads, torch 1), torch (torch threads, OpenBLAS 1) or stock")
+  sub->add_option("--threads", a->threads,
+                  "CPU cores: blas (OpenBLAS threads, torch 1), torch (torch threads, OpenBLAS 1) or stock")
       ->capture_default_str();
   sub->add_flag("--resume", a->resume, "Continue the run in --out from its newest valid checkpoint");
   sub->add_flag("--quiet", a->quiet, "No progress output");

@@ -319,6 +319,12 @@ struct MotionServer::Impl {
       });
     }
     http.set_payload_max_length(options.limits.max_body_bytes);
+    // SO_REUSEADDR only: httplib's default adds SO_REUSEPORT, which lets a second server bind a
+    // port already in use (and silently share its connections) instead of failing.
+    http.set_socket_options([](socket_t sock) {
+      int yes = 1;
+      setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, reinterpret_cast<const void*>(&yes), sizeof yes);
+    });
     // Threads: event streams hold one each; the rest serve requests (generation is gated anyway).
     const size_t threads = size_t(8 + options.limits.max_event_streams + options.limits.max_queued_jobs +
                                   options.limits.max_running_jobs);
@@ -352,8 +358,13 @@ void MotionServer::listen() { impl_->http.listen_after_bind(); }
 void MotionServer::start() {
   bind();
   impl_->thread = std::thread([this] { listen(); });
-  while (!impl_->http.is_running()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  for (int waited = 0; !impl_->http.is_running(); ++waited) {
+    if (waited > 10000) fail_internal("the HTTP server did not start listening within 10 s");
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
 }
+
+bool MotionServer::running() const { return impl_->http.is_running(); }
 
 void MotionServer::stop() {
   if (!impl_) return;

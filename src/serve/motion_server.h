@@ -28,6 +28,7 @@ class MotionServer {
   void listen();  // serves until stop(); bind() first
   void start();   // bind() + listen() on a background thread (tests)
   void stop();    // from any thread; ends open event streams
+  bool running() const;  // listen() is serving
   int port() const;
 
  private:

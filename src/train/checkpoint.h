@@ -22,9 +22,9 @@
 namespace pcmdm {
 
 struct TrainProgress {
-  int64_t step = 0;          // optimiser steps taken
-  TrainRng::State rng{};     // the trainer's generator after that step
-  double seconds = 0;        // training wall time so far, over all sessions
+  int64_t step = 0;       // optimiser steps taken
+  TrainRng::State rng{};  // the trainer's generator after that step
+  double seconds = 0;     // training wall time so far, over all sessions
 };
 
 uint32_t safetensors_checksum(const SafeTensorsFile& file);  // crc32 of names and bytes, name order
@@ -44,7 +44,8 @@ void write_checkpoint(const std::string& run_dir, const SafeTensorsFile& checkpo
 SafeTensorsFile read_checkpoint(const std::string& path);
 RunConfig checkpoint_config(const SafeTensorsFile& checkpoint, const std::string& where);
 // Copies weights, optimiser state and progress into place (modules keep their device).
-void restore_checkpoint(const SafeTensorsFile& checkpoint, const std::string& where, torch::nn::Module& denoiser,
-                        torch::nn::Module& text, AdamW& optimizer, TrainProgress& progress);
+void restore_checkpoint(const SafeTensorsFile& checkpoint, const std::string& where,
+                        torch::nn::Module& denoiser, torch::nn::Module& text, AdamW& optimizer,
+                        TrainProgress& progress);
 
 }  // namespace pcmdm

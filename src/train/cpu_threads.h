@@ -13,10 +13,11 @@ enum class CpuThreadPolicy {
   Stock,           // leave both as the libraries start
 };
 
-// Applies the policy (threads = 0: $PCMDM_THREADS, else the machine's core count). Returns a line describing what was
-// set, e.g. "torch threads 2, OpenBLAS threads 1". OpenBLAS is reached through dlsym, so builds
+// Applies the policy (threads = 0: $PCMDM_THREADS, else the machine's core count). Returns a line describing
+// what was set, e.g. "torch threads 2, OpenBLAS threads 1". OpenBLAS is reached through dlsym, so builds
 // against another BLAS still work (the BLAS part is then skipped).
 std::string configure_cpu_threads(CpuThreadPolicy policy = CpuThreadPolicy::BlasOwnsCores, int threads = 0);
-CpuThreadPolicy parse_cpu_thread_policy(const std::string& name, const std::string& where);  // torch|blas|stock
+CpuThreadPolicy parse_cpu_thread_policy(const std::string& name,
+                                        const std::string& where);  // torch|blas|stock
 
 }  // namespace pcmdm

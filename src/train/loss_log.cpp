@@ -115,7 +115,8 @@ void draw_axes(Image& img, const Plot& p, const std::string& title) {
 
 }  // namespace
 
-void plot_loss_curve(const std::vector<LossRecord>& records, const std::string& png_path, const std::string& title) {
+void plot_loss_curve(const std::vector<LossRecord>& records, const std::string& png_path,
+                     const std::string& title) {
   Plot p;
   Image img(p.width, p.height, {255, 255, 255});
   std::vector<LossRecord> finite;

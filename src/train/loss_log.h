@@ -14,7 +14,7 @@ struct LossRecord {
   double loss = 0, lr = 0, seconds = 0, grad_norm = 0;
 };
 
-std::string loss_csv_header();             // "step,loss,lr,seconds,grad_norm\n"
+std::string loss_csv_header();  // "step,loss,lr,seconds,grad_norm\n"
 std::string format_loss_line(const LossRecord& r);
 // Parses loss.csv text; lines that do not parse (e.g. a torn last line) end the log there.
 std::vector<LossRecord> parse_loss_csv(const std::string& text);

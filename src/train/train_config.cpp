@@ -17,9 +17,12 @@ HistorySource parse_history(const std::string& name, const std::string& where) {
 
 const char* samples_name(SampleSource s) {
   switch (s) {
-    case SampleSource::Clips: return "clips";
-    case SampleSource::Pairs: return "pairs";
-    case SampleSource::Both: return "both";
+    case SampleSource::Clips:
+      return "clips";
+    case SampleSource::Pairs:
+      return "pairs";
+    case SampleSource::Both:
+      return "both";
   }
   return "pairs";
 }
@@ -70,19 +73,32 @@ TrainOptions TrainOptions::from_json(const nlohmann::json& j, const std::string&
   TrainOptions o;
   for (const auto& [key, v] : j.items()) {
     if (!key.empty() && key[0] == '_') continue;
-    if (key == "steps") o.steps = json_int(v, where, key);
-    else if (key == "batch_size") o.batch_size = int(json_int(v, where, key));
-    else if (key == "lr") o.lr = json_number(v, where, key);
-    else if (key == "weight_decay") o.weight_decay = json_number(v, where, key);
-    else if (key == "grad_clip") o.grad_clip = json_number(v, where, key);
-    else if (key == "text_drop_prob") o.text_drop_prob = json_number(v, where, key);
-    else if (key == "history") o.history = parse_history(json_string(v, where, key), where);
-    else if (key == "samples") o.samples = parse_samples(json_string(v, where, key), where);
-    else if (key == "num_timesteps") o.num_timesteps = int(json_int(v, where, key));
-    else if (key == "seed") o.seed = v.is_number_unsigned() ? v.get<uint64_t>() : uint64_t(json_int(v, where, key));
-    else if (key == "save_every") o.save_every = json_int(v, where, key);
-    else if (key == "keep_checkpoints") o.keep_checkpoints = int(json_int(v, where, key));
-    else fail_input(where, "unknown training option \"" + key + "\"");
+    if (key == "steps")
+      o.steps = json_int(v, where, key);
+    else if (key == "batch_size")
+      o.batch_size = int(json_int(v, where, key));
+    else if (key == "lr")
+      o.lr = json_number(v, where, key);
+    else if (key == "weight_decay")
+      o.weight_decay = json_number(v, where, key);
+    else if (key == "grad_clip")
+      o.grad_clip = json_number(v, where, key);
+    else if (key == "text_drop_prob")
+      o.text_drop_prob = json_number(v, where, key);
+    else if (key == "history")
+      o.history = parse_history(json_string(v, where, key), where);
+    else if (key == "samples")
+      o.samples = parse_samples(json_string(v, where, key), where);
+    else if (key == "num_timesteps")
+      o.num_timesteps = int(json_int(v, where, key));
+    else if (key == "seed")
+      o.seed = v.is_number_unsigned() ? v.get<uint64_t>() : uint64_t(json_int(v, where, key));
+    else if (key == "save_every")
+      o.save_every = json_int(v, where, key);
+    else if (key == "keep_checkpoints")
+      o.keep_checkpoints = int(json_int(v, where, key));
+    else
+      fail_input(where, "unknown training option \"" + key + "\"");
   }
   o.validate(where);
   return o;
@@ -134,10 +150,14 @@ RunConfig apply_config_file(RunConfig base, const nlohmann::json& file, const st
   }
   for (const auto& [key, v] : file.items()) {
     if (!key.empty() && key[0] == '_') continue;
-    if (key == "denoiser") base.denoiser = DenoiserConfig::from_json(v, where + ": denoiser");
-    else if (key == "text_encoder") base.text_encoder = BuiltinTextEncoderConfig::from_json(v, where + ": text_encoder");
-    else if (key == "train") base.train = TrainOptions::from_json(v, where + ": train");
-    else fail_input(where, "unknown key \"" + key + "\" (expected denoiser, text_encoder, train)");
+    if (key == "denoiser")
+      base.denoiser = DenoiserConfig::from_json(v, where + ": denoiser");
+    else if (key == "text_encoder")
+      base.text_encoder = BuiltinTextEncoderConfig::from_json(v, where + ": text_encoder");
+    else if (key == "train")
+      base.train = TrainOptions::from_json(v, where + ": train");
+    else
+      fail_input(where, "unknown key \"" + key + "\" (expected denoiser, text_encoder, train)");
   }
   return base;
 }
@@ -167,9 +187,10 @@ std::string resume_conflict(const RunConfig& stored, const RunConfig& resumed) {
   }
   const nlohmann::json data_a = {{"fingerprint", stored.data.value("fingerprint", "")}},
                        data_b = {{"fingerprint", resumed.data.value("fingerprint", "")}};
-  for (const auto& d : {differs(stored.denoiser.to_json(), resumed.denoiser.to_json(), "denoiser config"),
-                        differs(stored.text_encoder.to_json(), resumed.text_encoder.to_json(), "text encoder config"),
-                        differs(a, b, "training option"), differs(data_a, data_b, "data set")})
+  for (const auto& d :
+       {differs(stored.denoiser.to_json(), resumed.denoiser.to_json(), "denoiser config"),
+        differs(stored.text_encoder.to_json(), resumed.text_encoder.to_json(), "text encoder config"),
+        differs(a, b, "training option"), differs(data_a, data_b, "data set")})
     if (!d.empty()) return d;
   return "";
 }

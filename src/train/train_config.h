@@ -28,15 +28,15 @@ SampleSource parse_samples(const std::string& name, const std::string& where);
 struct TrainOptions {
   int64_t steps = 100000;
   int batch_size = 32;
-  double lr = 1e-4;            // AdamW, constant (the authors')
-  double weight_decay = 0.0;   // the authors'
-  double grad_clip = 0.0;      // max global L2 norm of the gradient; 0 = no clipping
-  double text_drop_prob = 0.1; // classifier-free guidance training: text -> zeros per sample
+  double lr = 1e-4;             // AdamW, constant (the authors')
+  double weight_decay = 0.0;    // the authors'
+  double grad_clip = 0.0;       // max global L2 norm of the gradient; 0 = no clipping
+  double text_drop_prob = 0.1;  // classifier-free guidance training: text -> zeros per sample
   HistorySource history = HistorySource::Model;
   SampleSource samples = SampleSource::Pairs;
-  int num_timesteps = 1000;    // T, cosine schedule
+  int num_timesteps = 1000;  // T, cosine schedule
   uint64_t seed = 0;
-  int64_t save_every = 1000;   // checkpoint period in steps (and always at the end)
+  int64_t save_every = 1000;  // checkpoint period in steps (and always at the end)
   int keep_checkpoints = 2;
 
   nlohmann::json to_json() const;

@@ -14,9 +14,9 @@ class TrainRng {
   explicit TrainRng(uint64_t seed = 0);
   static TrainRng from_state(const State& state);
 
-  uint64_t next();                    // 64 uniform bits
-  uint64_t below(uint64_t n);         // uniform in 0..n-1 (n >= 1), no modulo bias
-  double uniform();                   // [0, 1), 53 bits
+  uint64_t next();             // 64 uniform bits
+  uint64_t below(uint64_t n);  // uniform in 0..n-1 (n >= 1), no modulo bias
+  double uniform();            // [0, 1), 53 bits
   bool bernoulli(double p) { return uniform() < p; }
 
   const State& state() const { return s_; }

@@ -44,8 +44,9 @@ int64_t newest_checkpoint_step(const std::string& run_dir) {
 std::string non_finite_message(double loss, double grad_norm, int64_t step, int64_t good_step) {
   const bool loss_bad = !std::isfinite(loss);
   const double bad = loss_bad ? loss : grad_norm;
-  std::string m = std::string(loss_bad ? "the loss" : "the gradient") + " is " + (std::isnan(bad) ? "NaN" : "infinite") +
-                  " at step " + std::to_string(step) + "; training stopped without saving. ";
+  std::string m = std::string(loss_bad ? "the loss" : "the gradient") + " is " +
+                  (std::isnan(bad) ? "NaN" : "infinite") + " at step " + std::to_string(step) +
+                  "; training stopped without saving. ";
   m += good_step >= 0 ? "The last good checkpoint (step " + std::to_string(good_step) + ") is kept"
                       : std::string("No checkpoint was written yet");
   return m + "; try a lower --lr or --grad-clip";
@@ -80,15 +81,12 @@ RunConfig make_run_config(const Dataset& dataset, RunConfig c, const std::string
   c.denoiser.validate(where);
   c.train.validate(where);
   check_input(c.denoiser.max_frames >= dataset.max_len, where,
-              "max_frames " + std::to_string(c.denoiser.max_frames) + " is below the data's longest segment (" +
-                  std::to_string(dataset.max_len) + " frames)");
+              "max_frames " + std::to_string(c.denoiser.max_frames) +
+                  " is below the data's longest segment (" + std::to_string(dataset.max_len) + " frames)");
   c.vocabulary = WordTokenizer::build(all_texts(dataset));
-  c.data = {{"file", data_file},
-            {"name", dataset.name},
-            {"fingerprint", dataset_fingerprint(dataset)},
-            {"fps", dataset.fps},
-            {"clips", dataset.clips.size()},
-            {"pairs", dataset.pairs.size()}};
+  c.data = {
+      {"file", data_file},  {"name", dataset.name},          {"fingerprint", dataset_fingerprint(dataset)},
+      {"fps", dataset.fps}, {"clips", dataset.clips.size()}, {"pairs", dataset.pairs.size()}};
   if (dataset.name == "bandai")
     c.data["licence"] = "CC BY-NC 4.0 (Bandai Namco Research Motion dataset): non-commercial use only";
   return c;
@@ -114,8 +112,8 @@ Trainer::Trainer(const Dataset& dataset, RunConfig config, std::string run_dir, 
                   config_.denoiser.past_frames <= training_set_.min_segment_frames(),
               "training config",
               "past_frames " + std::to_string(config_.denoiser.past_frames) +
-                  " exceeds the shortest training segment (" + std::to_string(training_set_.min_segment_frames()) +
-                  " frames)");
+                  " exceeds the shortest training segment (" +
+                  std::to_string(training_set_.min_segment_frames()) + " frames)");
   torch::manual_seed(config_.train.seed);  // the initial weights
   denoiser_ = Denoiser(config_.denoiser);
   text_ = BuiltinTextEncoder(config_.text_encoder, config_.vocabulary);
@@ -168,7 +166,8 @@ void Trainer::resume(const std::function<void(const std::string&)>& on_message) 
 torch::Tensor Trainer::step_loss(const TrainCallbacks& callbacks, int64_t step) {
   const TrainOptions& o = config_.train;
   const TrainBatch batch = training_set_.batch(progress_.step, o.batch_size, rng_).to(device_);
-  StepDraws draws = draw_step(rng_, batch.first.rows(), batch.second.rows(), o.num_timesteps, o.text_drop_prob);
+  StepDraws draws =
+      draw_step(rng_, batch.first.rows(), batch.second.rows(), o.num_timesteps, o.text_drop_prob);
   draws.t = draws.t.to(device_);
   draws.keep_text_first = draws.keep_text_first.to(device_);
   draws.keep_text_second = draws.keep_text_second.to(device_);
@@ -208,7 +207,8 @@ TrainResult Trainer::run(const TrainCallbacks& callbacks) {
     if (callbacks.stop_requested && callbacks.stop_requested()) {
       save();
       result.status = TrainResult::Status::Interrupted;
-      result.message = "interrupted at step " + std::to_string(progress_.step) + "; saved a checkpoint (resume with --resume)";
+      result.message = "interrupted at step " + std::to_string(progress_.step) +
+                       "; saved a checkpoint (resume with --resume)";
       break;
     }
     const int64_t step = progress_.step + 1;
@@ -244,7 +244,8 @@ TrainResult Trainer::run(const TrainCallbacks& callbacks) {
 }
 
 void Trainer::save() {
-  write_checkpoint(run_dir_, make_checkpoint(*denoiser_, *text_, *optimizer_, progress_, config_, mean_, std_),
+  write_checkpoint(run_dir_,
+                   make_checkpoint(*denoiser_, *text_, *optimizer_, progress_, config_, mean_, std_),
                    progress_.step, config_.train.keep_checkpoints);
   MotionModel model;
   model.config = config_.denoiser;

@@ -6,15 +6,15 @@ namespace pcmdm {
 
 // Eq. 7, masked: sum over real frames and dims / (real frames * D), per row; mean over rows.
 torch::Tensor masked_mse(const torch::Tensor& x0_hat, const torch::Tensor& x0, const torch::Tensor& mask) {
-  const torch::Tensor m = mask.to(x0.dtype()).unsqueeze(-1);                 // [B, T, 1]
+  const torch::Tensor m = mask.to(x0.dtype()).unsqueeze(-1);  // [B, T, 1]
   const torch::Tensor sq = (x0_hat - x0).pow(2) * m;
   const torch::Tensor per_row = sq.sum({1, 2}) / (m.sum({1, 2}) * double(x0.size(2)));
   return per_row.mean();
 }
 
 torch::Tensor last_frames(const torch::Tensor& x, const torch::Tensor& lengths, int64_t h) {
-  const torch::Tensor offsets = torch::arange(h, lengths.options()).unsqueeze(0);    // [1, h]
-  const torch::Tensor index = (lengths.unsqueeze(1) - h + offsets).clamp_min(0);     // [B, h]
+  const torch::Tensor offsets = torch::arange(h, lengths.options()).unsqueeze(0);  // [1, h]
+  const torch::Tensor index = (lengths.unsqueeze(1) - h + offsets).clamp_min(0);   // [B, h]
   return x.gather(1, index.unsqueeze(-1).expand({x.size(0), h, x.size(2)}));
 }
 
@@ -22,7 +22,8 @@ torch::Tensor drop_text(const torch::Tensor& text_emb, const torch::Tensor& keep
   return text_emb * keep.to(text_emb.dtype()).unsqueeze(1);
 }
 
-StepDraws draw_step(TrainRng& rng, int64_t rows, int64_t pair_rows, int num_timesteps, double text_drop_prob) {
+StepDraws draw_step(TrainRng& rng, int64_t rows, int64_t pair_rows, int num_timesteps,
+                    double text_drop_prob) {
   StepDraws d;
   std::vector<int64_t> t;
   for (int64_t i = 0; i < rows; ++i) t.push_back(int64_t(rng.below(uint64_t(num_timesteps))));
@@ -69,9 +70,9 @@ ObjectiveTerms pair_objective(DenoiserImpl& denoiser, BuiltinTextEncoderImpl& te
   }
   const torch::Tensor rows_of_pairs = batch.pair_rows;
   if (h > 0) {  // X^h: the end of segment 1, predicted (detached) or real
-    const torch::Tensor source =
-        history == HistorySource::Model ? x0_hat_first.detach() : batch.first.x0;
-    out.past = last_frames(source.index_select(0, rows_of_pairs), batch.first.lengths.index_select(0, rows_of_pairs), h);
+    const torch::Tensor source = history == HistorySource::Model ? x0_hat_first.detach() : batch.first.x0;
+    out.past = last_frames(source.index_select(0, rows_of_pairs),
+                           batch.first.lengths.index_select(0, rows_of_pairs), h);
   }
   const torch::Tensor text_second = drop_text(text_emb.slice(0, rows, rows + pairs), draws.keep_text_second);
   const torch::Tensor x0_hat_second = denoise(denoiser, diffusion, batch.second,

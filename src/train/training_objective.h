@@ -40,10 +40,10 @@ struct StepDraws {
 StepDraws draw_step(TrainRng& rng, int64_t rows, int64_t pair_rows, int num_timesteps, double text_drop_prob);
 
 struct ObjectiveTerms {
-  torch::Tensor loss;          // first + second (a scalar)
-  torch::Tensor first, second; // the two Eq. 7 terms; second is 0 without pair rows
-  torch::Tensor past;          // [P, h, D] what segment 2 was conditioned on (undefined for MDM)
-  torch::Tensor text_first;    // [B, text_dim] the text embeddings segment 1 saw (after dropout)
+  torch::Tensor loss;           // first + second (a scalar)
+  torch::Tensor first, second;  // the two Eq. 7 terms; second is 0 without pair rows
+  torch::Tensor past;           // [P, h, D] what segment 2 was conditioned on (undefined for MDM)
+  torch::Tensor text_first;     // [B, text_dim] the text embeddings segment 1 saw (after dropout)
 };
 
 // One evaluation of the objective. Draws the diffusion noise from torch's generator (seed it

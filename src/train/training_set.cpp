@@ -22,9 +22,10 @@ TrainBatch TrainBatch::to(torch::Device device) const {
 
 TrainingSet::TrainingSet(const Dataset& dataset, SampleSource source, uint64_t seed)
     : dim_(dataset.dim), seed_(seed) {
-  check_input(dataset.dim > 0 && int(dataset.mean.size()) == dataset.dim && int(dataset.std.size()) == dataset.dim,
-              "dataset " + dataset.name, "has no normalisation statistics for its " + std::to_string(dataset.dim) +
-                                             " feature dimensions");
+  check_input(
+      dataset.dim > 0 && int(dataset.mean.size()) == dataset.dim && int(dataset.std.size()) == dataset.dim,
+      "dataset " + dataset.name,
+      "has no normalisation statistics for its " + std::to_string(dataset.dim) + " feature dimensions");
   auto take = [&](const std::vector<Sample>& samples) {
     for (const Sample& s : samples) {
       if (s.split != Split::Train) continue;
@@ -37,7 +38,9 @@ TrainingSet::TrainingSet(const Dataset& dataset, SampleSource source, uint64_t s
   if (source != SampleSource::Clips) take(dataset.pairs);
   check_input(!items_.empty(), "dataset " + dataset.name,
               std::string("its train split has no ") +
-                  (source == SampleSource::Clips ? "clips" : source == SampleSource::Pairs ? "pairs" : "samples") +
+                  (source == SampleSource::Clips   ? "clips"
+                   : source == SampleSource::Pairs ? "pairs"
+                                                   : "samples") +
                   " to train on");
   min_segment_frames_ = items_[0].segments[0].n_frames;
   for (const Item& item : items_)

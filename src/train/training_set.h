@@ -25,9 +25,9 @@ struct SegmentBatch {
 };
 
 struct TrainBatch {
-  SegmentBatch first;            // every row
-  SegmentBatch second;           // the rows that are pairs, in order (may be empty)
-  torch::Tensor pair_rows;       // [P] int64: row of `first` for each row of `second`
+  SegmentBatch first;       // every row
+  SegmentBatch second;      // the rows that are pairs, in order (may be empty)
+  torch::Tensor pair_rows;  // [P] int64: row of `first` for each row of `second`
   TrainBatch to(torch::Device device) const;
 };
 

@@ -5,6 +5,7 @@
 #include <thread>
 
 #include "serve_fixture.h"
+#include "util/error.h"
 
 namespace pcmdm::testing {
 namespace {
@@ -119,6 +120,19 @@ TEST(ServeLimitsOwnServer, SessionsAreCappedWith429) {
   s.new_session();
   s.new_session();
   expect_error(s.post("/api/sessions", json::object()), 429, "too many open sessions");
+}
+
+TEST(ServeLimitsOwnServer, APortInUseIsAClearError) {
+  LiveServer s;
+  ServeOptions o;
+  o.port = s.port();
+  MotionServer second(loaded_tiny_model(), o);
+  try {
+    second.bind();
+    FAIL() << "a second server could bind port " << s.port();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("127.0.0.1:" + std::to_string(s.port())), std::string::npos) << e.what();
+  }
 }
 
 TEST(ServeLimitsOwnServer, IdleSessionsExpire) {

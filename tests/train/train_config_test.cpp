@@ -43,14 +43,20 @@ TEST(TrainConfig, NestedConfigSetsEachPart) {
 }
 
 TEST(TrainConfig, BadConfigsAreNamedClearly) {
-  EXPECT_NE(error_of([] { apply_config_file(RunConfig{}, {{"latent_dimm", 4}}, "c.json"); }).find("c.json: unknown key \"latent_dimm\""),
+  EXPECT_NE(error_of([] {
+              apply_config_file(RunConfig{}, {{"latent_dimm", 4}}, "c.json");
+            }).find("c.json: unknown key \"latent_dimm\""),
             std::string::npos);
-  EXPECT_NE(error_of([] { apply_config_file(RunConfig{}, {{"train", {{"lr", -1}}}}, "c.json"); }).find("learning rate"),
+  EXPECT_NE(error_of([] {
+              apply_config_file(RunConfig{}, {{"train", {{"lr", -1}}}}, "c.json");
+            }).find("learning rate"),
             std::string::npos);
-  EXPECT_NE(error_of([] { apply_config_file(RunConfig{}, {{"train", {{"history", "past"}}}}, "c.json"); })
-                .find("unknown history source 'past'"),
+  EXPECT_NE(error_of([] {
+              apply_config_file(RunConfig{}, {{"train", {{"history", "past"}}}}, "c.json");
+            }).find("unknown history source 'past'"),
             std::string::npos);
-  EXPECT_NE(error_of([] { read_json_file("/nonexistent/cfg.json"); }).find("/nonexistent/cfg.json"), std::string::npos);
+  EXPECT_NE(error_of([] { read_json_file("/nonexistent/cfg.json"); }).find("/nonexistent/cfg.json"),
+            std::string::npos);
 }
 
 TEST(TrainConfig, RunConfigRoundTripsThroughJson) {
@@ -73,7 +79,8 @@ TEST(TrainConfig, ResumeMayExtendStepsButNotChangeTheRun) {
   EXPECT_EQ(resume_conflict(c, longer), "");
   RunConfig arch = c;
   arch.denoiser.past_frames = 0;
-  EXPECT_EQ(resume_conflict(c, arch), "denoiser config \"past_frames\" differs: the run has 5, this command asks for 0");
+  EXPECT_EQ(resume_conflict(c, arch),
+            "denoiser config \"past_frames\" differs: the run has 5, this command asks for 0");
   RunConfig history = c;
   history.train.history = HistorySource::GroundTruth;
   EXPECT_EQ(resume_conflict(c, history),

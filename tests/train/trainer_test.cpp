@@ -66,7 +66,8 @@ TEST(Trainer, ResumedRunEndsBitIdenticalToAnUninterruptedOne) {
     EXPECT_TRUE(s.exp_avg_sq.equal(second.optimizer().state().at(name).exp_avg_sq)) << name;
   }
   EXPECT_EQ(read_file(straight_dir + "/loss.csv").size() > 0, true);
-  const auto log_a = read_loss_log(straight_dir + "/loss.csv", 100), log_b = read_loss_log(split_dir + "/loss.csv", 100);
+  const auto log_a = read_loss_log(straight_dir + "/loss.csv", 100),
+             log_b = read_loss_log(split_dir + "/loss.csv", 100);
   ASSERT_EQ(log_a.size(), 8u);
   ASSERT_EQ(log_b.size(), 8u);
   for (size_t i = 0; i < 8; ++i) EXPECT_EQ(log_a[i].loss, log_b[i].loss) << "step " << i + 1;
@@ -123,17 +124,20 @@ void expect_fallback_to_step_2(const std::string& tag, const std::function<void(
 }
 
 TEST(Trainer, CorruptedCheckpointIsRefusedAndThePreviousOneUsed) {
-  expect_fallback_to_step_2("corrupt", [](const std::string& path) {
-    std::string bytes = read_file(path);
-    bytes[bytes.size() - 10] ^= 0x40;  // one bit of the tensor data
-    std::ofstream(path, std::ios::binary) << bytes;
-  }, "checksum mismatch");
+  expect_fallback_to_step_2(
+      "corrupt",
+      [](const std::string& path) {
+        std::string bytes = read_file(path);
+        bytes[bytes.size() - 10] ^= 0x40;  // one bit of the tensor data
+        std::ofstream(path, std::ios::binary) << bytes;
+      },
+      "checksum mismatch");
 }
 
 TEST(Trainer, TruncatedCheckpointIsRefusedAndThePreviousOneUsed) {
-  expect_fallback_to_step_2("truncated", [](const std::string& path) {
-    fs::resize_file(path, fs::file_size(path) / 2);
-  }, "truncated");
+  expect_fallback_to_step_2(
+      "truncated", [](const std::string& path) { fs::resize_file(path, fs::file_size(path) / 2); },
+      "truncated");
 }
 
 TEST(Trainer, NoUsableCheckpointIsAClearError) {

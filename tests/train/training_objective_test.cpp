@@ -15,7 +15,8 @@ TEST(TrainingObjective, MaskedMseAveragesOverRealFramesAndDimensionsPerRow) {
   // Row 0: 2 real frames of 2 dims with errors {1, 1, 2, 0} -> 6 / 4 = 1.5; its padding frame
   // (error 10) is ignored. Row 1: 3 real frames, errors all 3 -> 9. Mean over rows: 5.25.
   const torch::Tensor x0 = torch::zeros({2, 3, 2});
-  const torch::Tensor x0_hat = torch::tensor({1.f, 1.f, 2.f, 0.f, 10.f, 10.f, 3.f, 3.f, 3.f, 3.f, 3.f, 3.f}).view({2, 3, 2});
+  const torch::Tensor x0_hat =
+      torch::tensor({1.f, 1.f, 2.f, 0.f, 10.f, 10.f, 3.f, 3.f, 3.f, 3.f, 3.f, 3.f}).view({2, 3, 2});
   const torch::Tensor mask = torch::tensor({1, 1, 0, 1, 1, 1}).to(torch::kBool).view({2, 3});
   EXPECT_NEAR(masked_mse(x0_hat, x0, mask).item<double>(), 5.25, 1e-6);
 }
@@ -48,7 +49,8 @@ TEST(TrainingObjective, TextDropoutZeroesAboutOneInTenEmbeddings) {
   StepDraws draws = draw_step(batch_rng, 8, 8, 1000, 0.0);
   draws.keep_text_first = torch::tensor({1, 0, 1, 1, 0, 1, 1, 1}).to(torch::kBool);
   const GaussianDiffusion diffusion = GaussianDiffusion::cosine(1000, 1000, torch::kCPU);
-  const ObjectiveTerms terms = pair_objective(*denoiser, *text, diffusion, batch, draws, HistorySource::Model);
+  const ObjectiveTerms terms =
+      pair_objective(*denoiser, *text, diffusion, batch, draws, HistorySource::Model);
   for (int r = 0; r < 8; ++r) {
     const bool zero = terms.text_first[r].abs().max().item<float>() == 0.f;
     EXPECT_EQ(zero, r == 1 || r == 4) << "row " << r;
@@ -71,16 +73,19 @@ TEST(TrainingObjective, HistoryGtUsesRealFramesAndHistoryModelTheDetachedPredict
   const torch::Tensor real_end = last_frames(batch.first.x0, batch.first.lengths, 5);
 
   torch::manual_seed(draws.torch_seed);
-  const ObjectiveTerms gt = pair_objective(*denoiser, *text, diffusion, batch, draws, HistorySource::GroundTruth);
+  const ObjectiveTerms gt =
+      pair_objective(*denoiser, *text, diffusion, batch, draws, HistorySource::GroundTruth);
   EXPECT_TRUE(gt.past.equal(real_end));
 
   torch::manual_seed(draws.torch_seed);
-  const ObjectiveTerms model = pair_objective(*denoiser, *text, diffusion, batch, draws, HistorySource::Model);
+  const ObjectiveTerms model =
+      pair_objective(*denoiser, *text, diffusion, batch, draws, HistorySource::Model);
   EXPECT_FALSE(model.past.requires_grad());
   // The model's past is its own prediction of segment 1 from the same noisy input.
   torch::manual_seed(draws.torch_seed);
   const torch::Tensor x_t = diffusion.q_sample(batch.first.x0, draws.t, torch::randn_like(batch.first.x0));
-  const torch::Tensor x0_hat = denoiser->forward(x_t, draws.t, text->encode(batch.first.texts), {}, {}, batch.first.mask);
+  const torch::Tensor x0_hat =
+      denoiser->forward(x_t, draws.t, text->encode(batch.first.texts), {}, {}, batch.first.mask);
   EXPECT_TRUE(torch::allclose(model.past, last_frames(x0_hat, batch.first.lengths, 5), 1e-5, 1e-6));
   EXPECT_GT((model.past - real_end).abs().max().item<float>(), 0.1f);
   // Segment 1 is the same in both; segment 2 differs because its past does.
@@ -99,8 +104,9 @@ TEST(TrainingObjective, MdmConditionsNoSegmentOnThePast) {
   TrainRng rng(2);
   const TrainBatch batch = set.batch(0, 4, rng);
   const StepDraws draws = draw_step(rng, 4, 4, 1000, 0.1);
-  const ObjectiveTerms terms = pair_objective(*denoiser, *text, GaussianDiffusion::cosine(1000, 1000, torch::kCPU),
-                                              batch, draws, HistorySource::Model);
+  const ObjectiveTerms terms =
+      pair_objective(*denoiser, *text, GaussianDiffusion::cosine(1000, 1000, torch::kCPU), batch, draws,
+                     HistorySource::Model);
   EXPECT_FALSE(terms.past.defined());
   EXPECT_NEAR(terms.loss.item<double>(), terms.first.item<double>() + terms.second.item<double>(), 1e-5);
 }

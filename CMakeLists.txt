@@ -18,6 +18,17 @@ if(PCMDM_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+option(PCMDM_FUZZ "Build the libFuzzer targets of fuzz/ (clang; ASan + UBSan throughout)" OFF)
+if(PCMDM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "PCMDM_FUZZ needs clang: cmake -DCMAKE_CXX_COMPILER=clang++ -DPCMDM_FUZZ=ON")
+  endif()
+  # Coverage for the fuzzer in every library it links; UB aborts, so libFuzzer records it.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(Torch REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -122,6 +133,11 @@ endforeach()
 if(TARGET test_motion)
   target_link_libraries(test_motion PRIVATE pcmdm_io)
 endif()
+# The command-line tests train on the training tests' synthetic data set.
+if(TARGET test_cli)
+  target_sources(test_cli PRIVATE ${CMAKE_SOURCE_DIR}/tests/train/train_test_data.cpp)
+  target_include_directories(test_cli PRIVATE ${CMAKE_SOURCE_DIR}/tests/train)
+endif()
 # The serve tests talk to the server through cpp-httplib's client.
 if(TARGET test_serve)
   target_link_libraries(test_serve PRIVATE PkgConfig::HTTPLIB)
@@ -130,3 +146,12 @@ endif()
 if(TARGET test_diffusion)
   target_link_libraries(test_diffusion PRIVATE pcmdm_io)
 endif()
+
+if(PCMDM_FUZZ)
+  add_subdirectory(fuzz)
+endif()
+
+# The server's load test (scripts/load-test.sh): plain C++, talks to `pcmdm serve` over loopback.
+add_executable(pcmdm_load_test ${CMAKE_SOURCE_DIR}/bench/load_test.cpp)
+target_link_libraries(pcmdm_load_test PRIVATE nlohmann_json::nlohmann_json Threads::Threads)
+set_target_properties(pcmdm_load_test PROPERTIES EXCLUDE_FROM_ALL ON)

@@ -40,7 +40,7 @@ void run(TrainEvaluatorArgs a) {
     nlohmann::json j;
     try {
       j = nlohmann::json::parse(read_file(a.config_file));
-    } catch (const nlohmann::json::parse_error& e) {
+    } catch (const nlohmann::json::exception& e) {  // also out_of_range: "1e999"
       fail_input(a.config_file, std::string("not valid JSON: ") + e.what());
     }
     if (!j.contains("preset")) j["preset"] = a.size;

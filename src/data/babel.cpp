@@ -16,6 +16,9 @@ namespace {
 
 using nlohmann::json;
 
+// Real BABEL sequences have at most a few dozen frame labels; pairing is cubic in their number.
+constexpr size_t kMaxLabelsPerSequence = 1000;
+
 std::string normalise_label(const std::string& s) {
   std::string out;
   bool space = false;
@@ -49,16 +52,20 @@ bool follows(const Interval& a, const Interval& b) { return a.first < b.first &&
 
 BabelSpan span(int first, int end, const std::vector<std::string>& texts) { return {first, end - first, texts}; }
 
+// Where a pair of a and b is cut, before any text is copied: [first, cut) and [cut, end).
+struct BabelCut {
+  int first = 0, cut = 0, end = 0;
+  bool through_transition = false;
+};
+
 // Two parts meeting at `cut`; an overlap of a and b is split at its midpoint.
-BabelPair split_at_midpoint(const Interval& a, const Interval& b) {
-  const int cut = b.first < a.end ? (b.first + a.end) / 2 : a.end;
-  return {span(a.first, cut, a.texts), span(cut, b.end, b.texts), false};
+BabelCut split_at_midpoint(const Interval& a, const Interval& b) {
+  return {a.first, b.first < a.end ? (b.first + a.end) / 2 : a.end, b.end, false};
 }
 
-BabelPair through_transition(const Interval& a, const Interval& t, const Interval& b) {
+BabelCut through_transition(const Interval& a, const Interval& t, const Interval& b) {
   if (a.end > b.first) return split_at_midpoint(a, b);  // a and b overlap anyway: the transition does not matter
-  BabelPair p{span(a.first, t.first, a.texts), span(t.first, b.end, b.texts), true};
-  return p;
+  return {a.first, t.first, b.end, true};
 }
 
 }  // namespace
@@ -98,8 +105,12 @@ std::vector<BabelSequence> parse_babel_json(const std::string& text, const std::
         skip("sequence " + s.id + ": frame_ann has no labels array");
         continue;
       }
-      s.has_frame_labels = true;
       const json& labels = (*frame_ann)["labels"];
+      if (labels.size() > kMaxLabelsPerSequence) {
+        skip("sequence " + s.id + ": more than " + std::to_string(kMaxLabelsPerSequence) + " frame labels");
+        continue;
+      }
+      s.has_frame_labels = true;
       for (size_t k = 0; k < labels.size(); ++k) {
         const json& l = labels[k];
         const bool ok = l.is_object() && l.contains("start_t") && l["start_t"].is_number() && l.contains("end_t") &&
@@ -150,22 +161,24 @@ BabelPlan plan_babel_sequence(const std::vector<BabelLabel>& labels, double fps,
   for (const Interval& s : segs)
     if (!s.transition && s.end - s.first >= min_len) plan.segments.push_back(span(s.first, s.end, s.texts));
 
-  std::vector<BabelPair> candidates;
+  // Candidates are kept or dropped as they are made (step 6), never collected: with many
+  // overlapping labels there are O(labels^3) of them, and most do not fit.
+  std::set<std::tuple<int, int, int>> seen;
+  auto fits = [&](int n) { return n >= min_len && n <= max_len; };
+  auto keep = [&](const BabelCut& c, const Interval& a, const Interval& b) {
+    if (fits(c.cut - c.first) && fits(c.end - c.cut) && seen.insert({c.first, c.cut - c.first, c.end - c.cut}).second)
+      plan.pairs.push_back({span(c.first, c.cut, a.texts), span(c.cut, c.end, b.texts), c.through_transition});
+  };
   for (const Interval& a : segs) {
     if (a.transition) continue;
     for (const Interval& b : segs)
-      if (!b.transition && follows(a, b)) candidates.push_back(split_at_midpoint(a, b));  // step 3
+      if (!b.transition && follows(a, b)) keep(split_at_midpoint(a, b), a, b);  // step 3
     for (const Interval& t : segs) {
       if (!t.transition || !follows(a, t)) continue;
       for (const Interval& b : segs)
-        if (!b.transition && follows(t, b)) candidates.push_back(through_transition(a, t, b));  // step 4
+        if (!b.transition && follows(t, b)) keep(through_transition(a, t, b), a, b);  // step 4
     }
   }
-  std::set<std::tuple<int, int, int>> seen;
-  auto fits = [&](const BabelSpan& s) { return s.n_frames >= min_len && s.n_frames <= max_len; };
-  for (BabelPair& p : candidates)
-    if (fits(p.a) && fits(p.b) && seen.insert({p.a.first, p.a.n_frames, p.b.n_frames}).second)  // step 6
-      plan.pairs.push_back(std::move(p));
   return plan;
 }
 

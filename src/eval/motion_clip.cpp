@@ -237,7 +237,7 @@ MotionClipEvaluator MotionClipEvaluator::load(const std::string& dir, torch::Dev
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(read_file(json_path));
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // also out_of_range: "1e999"
     fail_input(json_path, std::string("not valid JSON: ") + e.what());
   }
   MotionClipEvaluator ev;

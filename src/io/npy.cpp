@@ -6,6 +6,7 @@
 #include <cctype>
 #include <cstring>
 #include <limits>
+#include <type_traits>
 
 #include "util/atomic_file.h"
 #include "util/error.h"
@@ -178,6 +179,16 @@ T load(const uint8_t* p) {
   return v;
 }
 
+// A float converted to an integer type must fit it (the conversion is undefined otherwise).
+template <typename Out>
+Out from_floating(double v) {
+  if constexpr (std::is_integral_v<Out>) {
+    if (!(v >= -9.2233720368547748e18 && v < 9.2233720368547748e18))
+      fail_input("npy array", "holds a value that is not representable as an integer");
+  }
+  return static_cast<Out>(v);
+}
+
 template <typename Out>
 std::vector<Out> convert(const NpyArray& a) {
   const int64_t n = a.size();
@@ -185,8 +196,8 @@ std::vector<Out> convert(const NpyArray& a) {
   const uint8_t* p = a.data.data();
   for (int64_t i = 0; i < n; ++i) {
     switch (a.dtype) {
-      case NpyDtype::Float32: out[i] = static_cast<Out>(load<float>(p + 4 * i)); break;
-      case NpyDtype::Float64: out[i] = static_cast<Out>(load<double>(p + 8 * i)); break;
+      case NpyDtype::Float32: out[i] = from_floating<Out>(load<float>(p + 4 * i)); break;
+      case NpyDtype::Float64: out[i] = from_floating<Out>(load<double>(p + 8 * i)); break;
       case NpyDtype::Int32: out[i] = static_cast<Out>(load<int32_t>(p + 4 * i)); break;
       case NpyDtype::Int64: out[i] = static_cast<Out>(load<int64_t>(p + 8 * i)); break;
       case NpyDtype::UInt8: out[i] = static_cast<Out>(p[i]); break;

@@ -14,6 +14,9 @@ namespace pcmdm {
 namespace {
 
 constexpr uint64_t kMaxTotalBytes = uint64_t(4) << 30;  // 4 GiB uncompressed in all
+// Deflate expands at most ~1032:1, so a member claiming more than this per compressed byte lies;
+// refusing it keeps a 100-byte archive from asking for gigabytes.
+constexpr uint64_t kMaxInflateRatio = 1040;
 const std::string kSuffix = ".npy";
 
 struct ZipCloser {
@@ -75,7 +78,7 @@ std::map<std::string, NpyArray> parse_npz(const std::string& bytes, const std::s
     zip_stat_t st;
     zip_stat_init(&st);
     if (zip_stat_index(z.get(), zip_uint64_t(i), 0, &st) != 0 || !(st.valid & ZIP_STAT_NAME) ||
-        !(st.valid & ZIP_STAT_SIZE))
+        !(st.valid & ZIP_STAT_SIZE) || !(st.valid & ZIP_STAT_COMP_SIZE))
       fail_input(where, "cannot read the directory entry of member " + std::to_string(i));
     const std::string name = st.name;
     if (name.size() <= kSuffix.size() || name.compare(name.size() - kSuffix.size(), kSuffix.size(), kSuffix) != 0)
@@ -84,6 +87,9 @@ std::map<std::string, NpyArray> parse_npz(const std::string& bytes, const std::s
     const std::string member_where = where + ":" + name;
     check_input(st.size <= kMaxTotalBytes - total, member_where,
                 "archive members exceed the 4 GiB limit on uncompressed size");
+    check_input(st.comp_size <= bytes.size() && st.size <= (st.comp_size + 64) * kMaxInflateRatio, member_where,
+                "stated size of " + std::to_string(st.size) + " bytes from " + std::to_string(st.comp_size) +
+                    " compressed bytes is impossible (corrupt archive)");
     total += st.size;
     check_input(out.count(key) == 0, member_where, "duplicate archive member");
     out.emplace(key, parse_npy(read_member(z.get(), zip_uint64_t(i), st.size, member_where), member_where));

@@ -63,7 +63,7 @@ DenoiserConfig DenoiserConfig::from_file(const std::string& path) {
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text.str());
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // also out_of_range: "1e999"
     fail_input(path, std::string("not valid JSON: ") + e.what());
   }
   return from_json(j, path);

@@ -131,7 +131,7 @@ MotionModel MotionModel::load(const std::string& path, torch::Device device) {
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(read_file(json_path));
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // also out_of_range: "1e999"
     fail_input(json_path, std::string("not valid JSON: ") + e.what());
   }
   MotionModel m;

@@ -8,10 +8,6 @@
 
 namespace pcmdm {
 
-std::vector<std::string> sampler_names() {
-  return {"independent", "autoregressive", "inpainting", "compositional"};
-}
-
 std::unique_ptr<Sampler> make_sampler(const std::string& name, const SamplerOptions& options) {
   if (name == "independent") return std::make_unique<IndependentSampler>(options);
   if (name == "autoregressive") return std::make_unique<AutoregressiveSampler>(options);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "sampling/reverse_process.h"
+#include "sampling/sampler_options.h"
 #include "sampling/x0_predictor.h"
 
 namespace pcmdm {
@@ -17,17 +18,6 @@ namespace pcmdm {
 struct SegmentPlan {
   torch::Tensor text_emb;  // [E], computed once per prompt
   int n_frames = 0;        // L_i
-};
-
-struct SamplerOptions {
-  int transition_frames = 2;  // L_Tr (compositional), even
-  int inpaint_frames = 2;     // k (inpainting)
-  // Compositional + PCMDM: window i's past is the previous window's x̂_0. The authors run the
-  // windows one after another inside each step so that it is this step's prediction; by default we
-  // take the previous step's (blended) prediction so that all windows share one batched forward,
-  // and run the first step sequentially. See docs/SAMPLERS.md.
-  bool sequential_windows = false;
-  std::function<void(int done, int total)> on_step;  // progress, called after every step
 };
 
 class Sampler {
@@ -50,9 +40,8 @@ class Sampler {
   int done_ = 0, total_ = 0;
 };
 
-// "independent" | "autoregressive" | "inpainting" | "compositional"; throws BadInput otherwise.
+// One of sampler_names(); throws BadInput otherwise.
 std::unique_ptr<Sampler> make_sampler(const std::string& name, const SamplerOptions& options);
-std::vector<std::string> sampler_names();
 
 // Validates a plan against a sampler's needs (lengths vs. transition/inpaint frames, N >= 1).
 void check_plan(const std::string& sampler, const std::vector<SegmentPlan>& segments,

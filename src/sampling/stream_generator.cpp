@@ -10,52 +10,14 @@
 
 namespace pcmdm {
 
-Prompt parse_prompt_argument(const std::string& arg) {
-  const auto colon = arg.rfind(':');
-  check_input(colon != std::string::npos, "--prompt '" + arg + "'",
-              "expected \"text:seconds\", e.g. \"walk forward:3\"");
-  Prompt p;
-  p.text = arg.substr(0, colon);
-  const std::string secs = arg.substr(colon + 1);
-  try {
-    size_t used = 0;
-    p.seconds = std::stod(secs, &used);
-    check_input(used == secs.size(), "--prompt '" + arg + "'", "seconds '" + secs + "' is not a number");
-  } catch (const std::logic_error&) {
-    fail_input("--prompt '" + arg + "'", "seconds '" + secs + "' is not a number");
-  }
-  check_input(std::isfinite(p.seconds) && p.seconds > 0, "--prompt '" + arg + "'",
-              "seconds must be a positive number");
-  return p;
-}
-
-std::vector<Prompt> parse_prompts_json(const std::string& json_text, const std::string& where) {
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(json_text);
-  } catch (const nlohmann::json::parse_error& e) {
-    fail_input(where, std::string("not valid JSON: ") + e.what());
-  }
-  check_input(j.is_array(), where, "expected a JSON array of {\"text\", \"seconds\"} objects");
-  check_input(j.size() <= 1000, where, "more than 1000 prompts");
-  std::vector<Prompt> prompts;
-  for (size_t i = 0; i < j.size(); ++i) {
-    const std::string at = where + ": prompt " + std::to_string(i + 1);
-    const auto& e = j[i];
-    check_input(e.is_object() && e.contains("text") && e["text"].is_string(), at, "needs a string \"text\"");
-    check_input(e.contains("seconds") && e["seconds"].is_number(), at, "needs a number \"seconds\"");
-    Prompt p{e["text"].get<std::string>(), e["seconds"].get<double>()};
-    check_input(std::isfinite(p.seconds) && p.seconds > 0, at, "seconds must be a positive number");
-    prompts.push_back(p);
-  }
-  return prompts;
-}
-
 int frames_for(const MotionModel& model, const Prompt& prompt, int index) {
   const std::string where = "prompt " + std::to_string(index + 1) + " '" + prompt.text + "'";
   check_input(prompt.text.find_first_not_of(" \t\r\n") != std::string::npos, where, "empty prompt");
-  check_input(prompt.text.size() <= 500, where, "prompt longer than 500 characters");
-  const int n = int(std::lround(prompt.seconds * model.fps));
+  check_input(prompt.text.size() <= kMaxPromptChars, where,
+              "prompt longer than " + std::to_string(kMaxPromptChars) + " characters");
+  // Checked before rounding: lround of a huge or NaN product has no meaningful value.
+  const bool sane = std::isfinite(prompt.seconds) && prompt.seconds > 0 && prompt.seconds <= kMaxPromptSeconds;
+  const int n = sane ? int(std::lround(prompt.seconds * model.fps)) : -1;
   char range[128];
   std::snprintf(range, sizeof range, "%.2f s is outside what the model was trained for (%.2f to %.2f s)",
                 prompt.seconds, model.min_frames / model.fps, model.max_frames / model.fps);

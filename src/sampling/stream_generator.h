@@ -8,29 +8,12 @@
 #include "model/motion_model.h"
 #include "motion/features.h"
 #include "motion/motion.h"
+#include "sampling/generation_options.h"
+#include "sampling/prompt.h"
 #include "sampling/sampler.h"
 #include "sampling/guided_denoiser.h"
 
 namespace pcmdm {
-
-struct Prompt {
-  std::string text;
-  double seconds = 0;
-};
-
-// "walk forward:3" -> {"walk forward", 3}; throws BadInput naming the argument.
-Prompt parse_prompt_argument(const std::string& arg);
-// [{"text": "walk forward", "seconds": 3}, ...]; throws BadInput naming the file.
-std::vector<Prompt> parse_prompts_json(const std::string& json_text, const std::string& where);
-
-struct GenerationOptions {
-  std::string sampler = "compositional";
-  int steps = 1000;             // 1000 = the full chain; fewer = respaced (improved-DDPM)
-  bool ddim = false;            // DDIM instead of ancestral sampling on the respaced chain
-  double guidance_scale = 2.0;  // s, Eq. 5
-  SamplerOptions sampler_options;
-  uint64_t seed = 0;
-};
 
 struct GeneratedMotion {
   std::vector<Prompt> prompts;

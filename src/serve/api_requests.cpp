@@ -5,7 +5,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
-#include "sampling/sampler.h"
+#include "sampling/sampler_options.h"
 #include "util/error.h"
 
 namespace pcmdm {
@@ -105,7 +105,8 @@ Prompt prompt_from_json(const json& e, const std::string& where, const ServeLimi
   check_input(p.text.find_first_not_of(" \t\r\n") != std::string::npos, where, "empty prompt text");
   check_input(p.text.size() <= limits.max_prompt_chars, where,
               "prompt text longer than " + std::to_string(limits.max_prompt_chars) + " characters");
-  check_input(std::isfinite(p.seconds) && p.seconds > 0, where, "\"seconds\" must be a positive number");
+  check_input(std::isfinite(p.seconds) && p.seconds > 0 && p.seconds <= kMaxPromptSeconds, where,
+              "\"seconds\" must be a positive number of at most " + std::to_string(int(kMaxPromptSeconds)));
   return p;
 }
 

@@ -1,11 +1,13 @@
 #pragma once
 // The JSON bodies of the HTTP API, parsed strictly: wrong types, out-of-range values and unknown
-// fields are BadInput errors naming the field (answered as 400 {"error": "..."}).
+// fields are BadInput errors naming the field (answered as 400 {"error": "..."}). Plain C++ (no
+// LibTorch): fuzz/fuzz_http_request.cpp runs these parsers on their own.
 #include <cstdint>
 #include <string>
 #include <vector>
 
-#include "sampling/stream_generator.h"
+#include "sampling/generation_options.h"
+#include "sampling/prompt.h"
 #include "serve/serve_limits.h"
 
 namespace pcmdm {

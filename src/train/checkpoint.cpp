@@ -1,7 +1,5 @@
 #include "train/checkpoint.h"
 
-#include <zlib.h>
-
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
@@ -13,7 +11,6 @@
 namespace pcmdm {
 namespace {
 
-constexpr const char* kFormat = "pcmdm-checkpoint-1";
 constexpr const char* kPrefix = "checkpoint-";
 constexpr const char* kSuffix = ".safetensors";
 
@@ -32,15 +29,6 @@ int64_t step_of(const std::string& filename) {
 SafeTensor scalar_i64(int64_t v) { return SafeTensor::from_int64({v}, {}); }
 
 }  // namespace
-
-uint32_t safetensors_checksum(const SafeTensorsFile& file) {
-  uLong crc = crc32(0L, Z_NULL, 0);
-  for (const auto& [name, t] : file.tensors) {  // std::map: name order
-    crc = crc32(crc, reinterpret_cast<const Bytef*>(name.data()), uInt(name.size()));
-    crc = crc32(crc, t.data.data(), uInt(t.data.size()));
-  }
-  return uint32_t(crc);
-}
 
 std::string checkpoint_path(const std::string& run_dir, int64_t step) {
   char name[64];
@@ -80,7 +68,7 @@ SafeTensorsFile make_checkpoint(const torch::nn::Module& denoiser, const torch::
   for (uint64_t w : progress.rng) rng.push_back(static_cast<int64_t>(w));  // bit pattern kept
   f.tensors["train.rng"] = SafeTensor::from_int64(rng, {4});
   f.tensors["train.seconds"] = SafeTensor::from_double({progress.seconds}, {});
-  f.metadata["format"] = kFormat;
+  f.metadata["format"] = kCheckpointFormat;
   f.metadata["pcmdm.config"] = config.to_json().dump();
   f.metadata["pcmdm.crc32"] = std::to_string(safetensors_checksum(f));
   return f;
@@ -99,13 +87,7 @@ SafeTensorsFile read_checkpoint(const std::string& path) {
   } catch (const Error& e) {  // a truncated or damaged file fails to parse
     fail_input(path, std::string("unreadable checkpoint (truncated or corrupted): ") + e.what());
   }
-  auto meta = [&](const char* key) {
-    auto it = f.metadata.find(key);
-    return it == f.metadata.end() ? std::string() : it->second;
-  };
-  check_input(meta("format") == kFormat, path, "not a pcmdm training checkpoint (format)");
-  check_input(meta("pcmdm.crc32") == std::to_string(safetensors_checksum(f)), path,
-              "checksum mismatch: the checkpoint is corrupted");
+  verify_checkpoint(f, path);
   return f;
 }
 

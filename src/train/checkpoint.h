@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "io/safetensors.h"
+#include "train/checkpoint_integrity.h"
 #include "train/adamw.h"
 #include "train/train_config.h"
 #include "train/train_rng.h"
@@ -26,8 +27,6 @@ struct TrainProgress {
   TrainRng::State rng{};  // the trainer's generator after that step
   double seconds = 0;     // training wall time so far, over all sessions
 };
-
-uint32_t safetensors_checksum(const SafeTensorsFile& file);  // crc32 of names and bytes, name order
 
 std::string checkpoint_path(const std::string& run_dir, int64_t step);  // checkpoint-00001000.safetensors
 // The checkpoints of a run, newest (highest step) first; files that only look alike are skipped.

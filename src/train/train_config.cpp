@@ -165,7 +165,7 @@ RunConfig apply_config_file(RunConfig base, const nlohmann::json& file, const st
 nlohmann::json read_json_file(const std::string& path) {
   try {
     return nlohmann::json::parse(read_file(path));
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // also out_of_range: "1e999"
     fail_input(path, std::string("not valid JSON: ") + e.what());
   }
 }

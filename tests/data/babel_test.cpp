@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <set>
+#include <tuple>
 
 #include "data/dataset_file.h"
 #include "data/prepare.h"
@@ -129,6 +131,34 @@ TEST(Babel, ParsesBabelJsonAndReportsMalformedEntries) {
   EXPECT_EQ(report.skipped.size(), 2u);
   EXPECT_THROW(parse_babel_json("[1, 2]", "train.json"), Error);
   EXPECT_THROW(parse_babel_json("{\"a\": ", "train.json"), Error);
+}
+
+// Size limits (found by fuzzing the planner): 400 overlapping labels, every other one a
+// transition, made O(labels^3) candidate pairs that were all kept in memory before filtering
+// (a 25 KB train.json took 450 MB). Candidates are now filtered as they are made; the pairs kept
+// are the same.
+TEST(Babel, ManyOverlappingLabelsGiveOnlyFittingDistinctPairs) {
+  std::vector<BabelLabel> labels;
+  for (int i = 0; i < 400; ++i) labels.push_back(label(i % 2 ? "transition" : "walk", i * 0.2, i * 0.2 + 3));
+  const BabelPlan p = plan(labels, 2000, 5, 40);
+  std::set<std::tuple<int, int, int>> seen;
+  for (const BabelPair& pair : p.pairs) {
+    EXPECT_TRUE(pair.a.n_frames >= 5 && pair.a.n_frames <= 40 && pair.b.n_frames >= 5 && pair.b.n_frames <= 40);
+    EXPECT_EQ(pair.b.first, pair.a.first + pair.a.n_frames);
+    EXPECT_TRUE(seen.insert({pair.a.first, pair.a.n_frames, pair.b.n_frames}).second);
+  }
+  EXPECT_GT(p.pairs.size(), 100u);
+}
+
+TEST(Babel, SequenceWithMoreThanAThousandLabelsIsSkippedAndReported) {
+  std::string labels;
+  for (int i = 0; i < 1001; ++i) labels += std::string(i ? "," : "") + R"({"proc_label": "walk", "start_t": 0, "end_t": 1})";
+  BabelParseReport report;
+  const auto seqs = parse_babel_json(R"({"7": {"feat_p": "a.npz", "frame_ann": {"labels": [)" + labels + "]}}}",
+                                     "train.json", &report);
+  EXPECT_TRUE(seqs.empty());
+  ASSERT_EQ(report.skipped.size(), 1u);
+  EXPECT_NE(report.skipped[0].find("more than 1000 frame labels"), std::string::npos);
 }
 
 TEST(Babel, PreparesADatasetFromTheRealAmassSample) {

@@ -216,6 +216,15 @@ TEST(Npy, RefusesNonNpyBytesAndBrokenHeaders) {
   expect_bad_input([&] { parse_npy(good.substr(0, 40), "cut.npy"); }, {"cut.npy", "truncated"});
 }
 
+// Fuzz finding (fuzz_npy): a float array read as integers converted 7.1e28 to int64, which is
+// undefined behaviour; now values that do not fit are BadInput.
+TEST(Npy, FloatsThatDoNotFitAnIntegerAreRefusedAsIntegers) {
+  const NpyArray a = NpyArray::from_double({7.12289e28, 2}, {2});
+  expect_bad_input([&] { a.as_int64(); }, {"not representable as an integer"});
+  expect_bad_input([] { NpyArray::from_double({std::nan("")}, {1}).as_int64(); }, {"not representable"});
+  EXPECT_EQ(NpyArray::from_float({-3.0f, 1e18f}, {2}).as_int64(), (std::vector<int64_t>{-3, int64_t(1e18f)}));
+}
+
 TEST(Npy, ReadNpyNamesAMissingFile) {
   expect_bad_input([] { read_npy("/nonexistent/dir/x.npy"); }, {"/nonexistent/dir/x.npy"});
 }
@@ -292,6 +301,20 @@ TEST(Npz, ReadsDeflatedMembersAndSkipsNonArrays) {
   ASSERT_EQ(arrays.count("x"), 1u);
   EXPECT_EQ(arrays.at("x").as_double()[999], 0.5);
   EXPECT_TRUE(parse_npz(zip_with_member("readme.txt", "hello"), "txt.npz").empty());
+}
+
+// Size limits: a member whose directory entry claims 3 GiB from a few hundred compressed bytes is
+// refused before anything is allocated for it (deflate cannot expand more than ~1032:1).
+TEST(Npz, MemberClaimingFarMoreThanItsCompressedBytesIsRefused) {
+  const std::string npy = serialize_npy(NpyArray::from_double(std::vector<double>(1000, 0.5), {1000}));
+  std::string bytes = zip_with_member("x.npy", npy);
+  auto put_u32 = [&](size_t at, uint32_t v) {
+    for (int i = 0; i < 4; ++i) bytes[at + i] = char((v >> (8 * i)) & 0xff);
+  };
+  const uint32_t claimed = 3u << 30;
+  put_u32(bytes.find("PK\3\4") + 22, claimed);  // local header: uncompressed size
+  put_u32(bytes.find("PK\1\2") + 24, claimed);  // central directory: uncompressed size
+  expect_bad_input([&] { parse_npz(bytes, "bomb.npz"); }, {"bomb.npz:x.npy", "impossible"});
 }
 
 }  // namespace

@@ -1,0 +1,20 @@
+#pragma once
+// How one stream is generated: the sampler, its schedule and its options. Plain C++ (no LibTorch),
+// shared by the command line and the HTTP request parser.
+#include <cstdint>
+#include <string>
+
+#include "sampling/sampler_options.h"
+
+namespace pcmdm {
+
+struct GenerationOptions {
+  std::string sampler = "compositional";
+  int steps = 1000;             // 1000 = the full chain; fewer = respaced (improved-DDPM)
+  bool ddim = false;            // DDIM instead of ancestral sampling on the respaced chain
+  double guidance_scale = 2.0;  // s, Eq. 5
+  SamplerOptions sampler_options;
+  uint64_t seed = 0;
+};
+
+}  // namespace pcmdm

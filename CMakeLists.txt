@@ -146,6 +146,8 @@ endif()
 if(TARGET test_diffusion)
   target_link_libraries(test_diffusion PRIVATE pcmdm_io)
 endif()
+# Data-parallel training on LibTorch's c10d (Gloo, NCCL).
+include(${CMAKE_SOURCE_DIR}/cmake/distributed.cmake)
 
 if(PCMDM_FUZZ)
   add_subdirectory(fuzz)

@@ -11,6 +11,7 @@
 #include "cli/device.h"
 #include "data/dataset_file.h"
 #include "train/cpu_threads.h"
+#include "train/distributed.h"
 #include "train/trainer.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
@@ -27,6 +28,10 @@ struct TrainArgs {
   double lr = 0, weight_decay = 0, grad_clip = 0, text_drop = 0;
   uint64_t seed = 0;
   bool resume = false, quiet = false;
+  // Data-parallel training; the flags win over RANK, WORLD_SIZE, MASTER_ADDR, MASTER_PORT.
+  int rank = 0, world_size = 1, master_port = 0;
+  std::string master_addr, dist_backend = "auto";
+  double dist_timeout = 300;
   // Options given on the command line (only these override a config file or a resumed run).
   std::map<std::string, CLI::Option*> opts;
   bool given(const std::string& name) const { return opts.at(name)->count() > 0; }
@@ -92,6 +97,50 @@ RunConfig resolve_config(const TrainArgs& a, const Dataset& dataset) {
   return c;
 }
 
+DistributedOptions distributed_options(const TrainArgs& a) {
+  DistributedOptions d = apply_distributed_environment({});
+  if (a.given("--rank")) d.rank = a.rank;
+  if (a.given("--world-size")) d.world_size = a.world_size;
+  if (a.given("--master-addr")) d.master_addr = a.master_addr;
+  if (a.given("--master-port")) d.master_port = a.master_port;
+  d.timeout_seconds = a.dist_timeout;
+  d.backend = parse_collective_backend(a.dist_backend, "--dist-backend");
+  d.validate("pcmdm train (--rank, --world-size, --master-addr, --master-port, --dist-timeout)");
+  return d;
+}
+
+// One GPU per rank: plain "cuda" becomes cuda:LOCAL_RANK (as set by pcmdm launch or torchrun).
+torch::Device rank_device(torch::Device device, const std::string& name, const DistributedOptions& d) {
+  if (!d.distributed() || !device.is_cuda() || name != "cuda") return device;
+  const char* local = std::getenv("LOCAL_RANK");
+  const int index = local != nullptr && *local != '\0' ? std::atoi(local) : d.rank;
+  const int count = int(torch::cuda::device_count());
+  return torch::Device(torch::kCUDA, int8_t(count > 0 ? index % count : 0));
+}
+
+// Rank 0 resolves the run's config (flags, config file, the stored run) and every rank takes it,
+// so that only rank 0 needs the run folder; rank 0's refusal is passed on, not waited out.
+RunConfig agree_on_config(const TrainArgs& a, const Dataset& dataset, DataParallelGroup& group) {
+  if (group.is_root()) {
+    RunConfig c;
+    try {
+      c = resolve_config(a, dataset);
+    } catch (const Error& e) {
+      group.share_from_root("run-config", nlohmann::json{{"error", e.what()}}.dump());
+      throw;
+    }
+    group.share_from_root("run-config", nlohmann::json{{"config", c.to_json()}}.dump());
+    return c;
+  }
+  const nlohmann::json shared = nlohmann::json::parse(group.share_from_root("run-config", ""));
+  if (shared.contains("error")) fail_input("rank 0", "refused the run: " + shared["error"].get<std::string>());
+  RunConfig c = RunConfig::from_json(shared.at("config"), "rank 0's run config");
+  check_input(c.data.value("fingerprint", "") == dataset_fingerprint(dataset), a.data,
+              "is not the data set rank 0 trains on (" + c.data.value("file", std::string("?")) +
+                  "); every rank needs a copy of the same prepared file");
+  return c;
+}
+
 std::string describe(const RunConfig& c) {
   const DenoiserConfig& d = c.denoiser;
   char s[256];
@@ -106,28 +155,35 @@ void run_train(const TrainArgs& a) {
   check_input(file_exists(a.data), a.data, "no such data file (make one with pcmdm prepare)");
   if (!a.config_file.empty()) check_input(file_exists(a.config_file), a.config_file, "no such config file");
   apply_flags(RunConfig{}, a);  // bad flag values fail before the data set loads
-  const torch::Device device = parse_device(a.device);
+  const DistributedOptions dist = distributed_options(a);
+  const torch::Device device = rank_device(parse_device(a.device), a.device, dist);
   const std::string threads = configure_cpu_threads(parse_cpu_thread_policy(a.threads, "--threads"));
+  std::unique_ptr<DataParallelGroup> group;
+  if (dist.distributed()) group = DataParallelGroup::connect(dist, device);
+  const bool quiet = a.quiet || (group && !group->is_root());  // rank 0 reports for all
   std::unique_ptr<Trainer> trainer;
   RunConfig config;
   {  // the trainer keeps its own normalised copy of the train split; the rest is freed here
     const Dataset dataset = load_dataset(a.data);
-    config = resolve_config(a, dataset);
-    trainer = std::make_unique<Trainer>(dataset, config, a.out, device);
+    config = group ? agree_on_config(a, dataset, *group) : resolve_config(a, dataset);
+    trainer = std::make_unique<Trainer>(dataset, config, a.out, device, group.get());
   }
   auto say = [&](const std::string& line) {
-    if (!a.quiet) std::fprintf(stderr, "%s\n", line.c_str());
+    if (!quiet) std::fprintf(stderr, "%s\n", line.c_str());
   };
   if (a.resume)
     trainer->resume(say);
   else
     trainer->start();
   say("pcmdm train: " + describe(config) + "; " + std::to_string(config.train.steps) + " steps on " +
-      (device.is_cuda() ? "cuda" : "cpu (" + threads + ")"));
+      (device.is_cuda() ? "cuda" : "cpu (" + threads + ")") +
+      (group ? "; data-parallel, " + std::to_string(group->world_size()) + " ranks (" + group->describe() +
+                   "), " + std::to_string(config.train.batch_size / group->world_size()) + " samples each"
+             : std::string()));
 
   install_interrupt_handler();
   const int64_t first = trainer->step();
-  Progress progress("train", std::max<int64_t>(1, config.train.steps - first), !a.quiet);
+  Progress progress("train", std::max<int64_t>(1, config.train.steps - first), !quiet);
   double smoothed = -1;
   TrainCallbacks callbacks;
   callbacks.stop_requested = [] { return interrupted(); };
@@ -141,6 +197,7 @@ void run_train(const TrainArgs& a) {
   };
   const TrainResult result = trainer->run(callbacks);
   if (result.status == TrainResult::Status::NonFinite) fail_internal(result.message);
+  if (group) group->barrier();  // no rank reports success before all have finished
   char line[160];
   std::snprintf(line, sizeof line, "loss (mean of the last steps) %.4f", result.recent_loss);
   progress.finish(line);
@@ -181,6 +238,21 @@ void setup(CLI::App& app) {
                   "CPU cores: blas (OpenBLAS threads, torch 1), torch (torch threads, OpenBLAS 1) or stock")
       ->capture_default_str();
   sub->add_flag("--resume", a->resume, "Continue the run in --out from its newest valid checkpoint");
+  o["--rank"] = sub->add_option("--rank", a->rank, "Data-parallel: this process's rank, 0..world-1 (else $RANK)");
+  o["--world-size"] = sub->add_option("--world-size", a->world_size,
+                                      "Data-parallel: number of processes (else $WORLD_SIZE, else 1); "
+                                      "--batch is the global batch, split over them");
+  o["--master-addr"] = sub->add_option("--master-addr", a->master_addr,
+                                       "Data-parallel: host of rank 0's rendezvous store (else $MASTER_ADDR, "
+                                       "else 127.0.0.1)");
+  o["--master-port"] = sub->add_option("--master-port", a->master_port,
+                                       "Data-parallel: its TCP port (else $MASTER_PORT, else 29500)");
+  sub->add_option("--dist-timeout", a->dist_timeout,
+                  "Data-parallel: seconds to wait for the other ranks (rendezvous, each collective)")
+      ->capture_default_str();
+  sub->add_option("--dist-backend", a->dist_backend,
+                  "Data-parallel: auto (nccl for cuda where built, else gloo), gloo or nccl")
+      ->capture_default_str();
   sub->add_flag("--quiet", a->quiet, "No progress output");
   sub->callback([a] { run_train(*a); });
 }

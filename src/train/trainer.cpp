@@ -7,6 +7,8 @@
 #include <fstream>
 
 #include "model/motion_model.h"
+#include "train/batch_shard.h"
+#include "train/distributed.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
 
@@ -92,7 +94,8 @@ RunConfig make_run_config(const Dataset& dataset, RunConfig c, const std::string
   return c;
 }
 
-Trainer::Trainer(const Dataset& dataset, RunConfig config, std::string run_dir, torch::Device device)
+Trainer::Trainer(const Dataset& dataset, RunConfig config, std::string run_dir, torch::Device device,
+                 DataParallelGroup* group)
     : config_(std::move(config)),
       skeleton_(dataset.skeleton),
       fps_(dataset.fps),
@@ -103,6 +106,7 @@ Trainer::Trainer(const Dataset& dataset, RunConfig config, std::string run_dir, 
       max_len_(dataset.max_len),
       run_dir_(std::move(run_dir)),
       device_(device),
+      group_(group != nullptr && group->world_size() > 1 ? group : nullptr),
       diffusion_(GaussianDiffusion::cosine(config_.train.num_timesteps, config_.train.num_timesteps, device)),
       training_set_(dataset, config_.train.samples, config_.train.seed),
       rng_(config_.train.seed) {
@@ -114,6 +118,10 @@ Trainer::Trainer(const Dataset& dataset, RunConfig config, std::string run_dir, 
               "past_frames " + std::to_string(config_.denoiser.past_frames) +
                   " exceeds the shortest training segment (" +
                   std::to_string(training_set_.min_segment_frames()) + " frames)");
+  if (group_ != nullptr)
+    check_input(config_.train.batch_size % group_->world_size() == 0, "training config",
+                "batch " + std::to_string(config_.train.batch_size) + " is not a multiple of the world size " +
+                    std::to_string(group_->world_size()) + " (the batch is global: each rank takes batch / world size)");
   torch::manual_seed(config_.train.seed);  // the initial weights
   denoiser_ = Denoiser(config_.denoiser);
   text_ = BuiltinTextEncoder(config_.text_encoder, config_.vocabulary);
@@ -128,16 +136,57 @@ Trainer::Trainer(const Dataset& dataset, RunConfig config, std::string run_dir, 
   progress_.rng = rng_.state();
 }
 
+bool Trainer::writes_files() const { return group_ == nullptr || group_->is_root(); }
+
 void Trainer::start() {
-  check_input(!file_exists(run_dir_ + "/run.json") && list_checkpoints(run_dir_).empty(), run_dir_,
-              "already holds a training run; continue it with --resume or choose another --out");
-  make_directories(run_dir_);
-  write_file_atomic(run_dir_ + "/run.json", config_.to_json().dump(2) + "\n");
   log_.clear();
-  write_loss_log(run_dir_ + "/loss.csv", log_);
+  if (writes_files()) {
+    check_input(!file_exists(run_dir_ + "/run.json") && list_checkpoints(run_dir_).empty(), run_dir_,
+                "already holds a training run; continue it with --resume or choose another --out");
+    make_directories(run_dir_);
+    write_file_atomic(run_dir_ + "/run.json", config_.to_json().dump(2) + "\n");
+    write_loss_log(run_dir_ + "/loss.csv", log_);
+  }
+  if (group_ != nullptr) adopt_root_state();
+}
+
+void Trainer::adopt_root_state() {
+  // The small things through the store: progress, and which parameters have AdamW state yet.
+  nlohmann::json mine = {{"step", progress_.step}, {"rng", progress_.rng}, {"seconds", progress_.seconds},
+                         {"parameters", optimizer_->params().size()}, {"state", nlohmann::json::array()}};
+  for (const auto& [name, st] : optimizer_->state()) mine["state"].push_back(name);
+  const nlohmann::json root = nlohmann::json::parse(group_->share_from_root("trainer-state", mine.dump()));
+  check_input(root.at("parameters").get<size_t>() == optimizer_->params().size(), group_->describe(),
+              "rank 0's model has another number of parameters (its run config differs)");
+  progress_.step = root.at("step").get<int64_t>();
+  progress_.rng = root.at("rng").get<TrainRng::State>();
+  progress_.seconds = root.at("seconds").get<double>();
+  rng_ = TrainRng::from_state(progress_.rng);
+
+  std::map<std::string, torch::Tensor> by_name(optimizer_->params().begin(), optimizer_->params().end());
+  std::vector<torch::Tensor> tensors = optimizer_->param_tensors();
+  std::vector<std::string> with_state = root.at("state").get<std::vector<std::string>>();
+  for (const std::string& name : with_state) {
+    check_input(by_name.count(name) > 0, group_->describe(), "rank 0 has optimiser state for unknown " + name);
+    AdamWParamState& st = optimizer_->state()[name];
+    if (!st.exp_avg.defined()) {
+      st.exp_avg = torch::zeros_like(by_name[name]);
+      st.exp_avg_sq = torch::zeros_like(by_name[name]);
+    }
+    tensors.push_back(st.exp_avg);
+    tensors.push_back(st.exp_avg_sq);
+  }
+  std::vector<int64_t> steps;
+  for (const std::string& name : with_state) steps.push_back(optimizer_->state()[name].step);
+  torch::Tensor step_counts = torch::tensor(steps, torch::kInt64);
+  if (!steps.empty()) tensors.push_back(step_counts);
+  group_->broadcast_from_root(tensors);
+  for (size_t i = 0; i < with_state.size(); ++i)
+    optimizer_->state()[with_state[i]].step = step_counts[int64_t(i)].item<int64_t>();
 }
 
 void Trainer::resume(const std::function<void(const std::string&)>& on_message) {
+  if (!writes_files()) return adopt_root_state();
   const std::vector<std::string> checkpoints = list_checkpoints(run_dir_);
   check_input(!checkpoints.empty(), run_dir_, "no checkpoint to resume from (no checkpoint-*.safetensors)");
   std::string refused;
@@ -158,12 +207,17 @@ void Trainer::resume(const std::function<void(const std::string&)>& on_message) 
     write_loss_log(run_dir_ + "/loss.csv", log_);  // drops the lines of steps to be redone
     write_file_atomic(run_dir_ + "/run.json", config_.to_json().dump(2) + "\n");
     if (on_message) on_message("resuming " + path + " at step " + std::to_string(progress_.step));
+    if (group_ != nullptr) adopt_root_state();
     return;
   }
   fail_input(run_dir_, "no usable checkpoint: " + refused);
 }
 
 torch::Tensor Trainer::step_loss(const TrainCallbacks& callbacks, int64_t step) {
+  if (group_ != nullptr) {
+    torch::Tensor loss = shard_loss();
+    return callbacks.transform_loss ? callbacks.transform_loss(loss, step) : loss;
+  }
   const TrainOptions& o = config_.train;
   const TrainBatch batch = training_set_.batch(progress_.step, o.batch_size, rng_).to(device_);
   StepDraws draws =
@@ -175,6 +229,29 @@ torch::Tensor Trainer::step_loss(const TrainCallbacks& callbacks, int64_t step) 
   torch::Tensor loss = pair_objective(*denoiser_, *text_, diffusion_, batch, draws, o.history).loss;
   if (callbacks.transform_loss) loss = callbacks.transform_loss(loss, step);
   return loss;
+}
+
+torch::Tensor Trainer::shard_loss() {
+  const TrainOptions& o = config_.train;
+  const BatchPlan plan = training_set_.plan(progress_.step, o.batch_size, rng_);
+  const int64_t rows = plan.rows(), pairs = int64_t(plan.pair_rows.size()), dim = training_set_.dim();
+  StepDraws global = draw_step(rng_, rows, pairs, o.num_timesteps, o.text_drop_prob);
+  // The whole batch's noise, drawn as one process draws it (segment 1, then segment 2).
+  torch::manual_seed(global.torch_seed);
+  const auto on_device = torch::TensorOptions().dtype(torch::kFloat32).device(device_);
+  global.noise_first = torch::randn({rows, training_set_.longest_first(plan), dim}, on_device);
+  if (pairs > 0) global.noise_second = torch::randn({pairs, training_set_.longest_second(plan), dim}, on_device);
+  StepShard shard = shard_step(training_set_, plan, global, group_->rank(), group_->world_size());
+  uint64_t dropout_seed = global.torch_seed + uint64_t(group_->rank());
+  torch::manual_seed(splitmix64(dropout_seed) >> 1);  // each rank its own dropout masks
+
+  const TrainBatch batch = shard.batch.to(device_);
+  StepDraws& draws = shard.draws;
+  draws.t = draws.t.to(device_);
+  draws.keep_text_first = draws.keep_text_first.to(device_);
+  draws.keep_text_second = draws.keep_text_second.to(device_);
+  const ObjectiveTerms terms = pair_objective(*denoiser_, *text_, diffusion_, batch, draws, o.history);
+  return terms.first + terms.second * shard.second_weight;
 }
 
 double Trainer::clip_gradients() {
@@ -204,7 +281,8 @@ TrainResult Trainer::run(const TrainCallbacks& callbacks) {
   TrainResult result;
 
   while (progress_.step < total) {
-    if (callbacks.stop_requested && callbacks.stop_requested()) {
+    const bool stop = callbacks.stop_requested && callbacks.stop_requested();
+    if (stop && group_ == nullptr) {
       save();
       result.status = TrainResult::Status::Interrupted;
       result.message = "interrupted at step " + std::to_string(progress_.step) +
@@ -214,10 +292,22 @@ TrainResult Trainer::run(const TrainCallbacks& callbacks) {
     const int64_t step = progress_.step + 1;
     optimizer_->zero_grad();
     torch::Tensor loss = step_loss(callbacks, step);
-    const double value = loss.item<double>();
+    double value = loss.item<double>();
+    if (group_ != nullptr) {  // the global loss, and whether any rank was asked to stop
+      const std::vector<double> sums = group_->sum({value, stop ? 1.0 : 0.0});
+      if (sums[1] > 0) {
+        save();
+        result.status = TrainResult::Status::Interrupted;
+        result.message = "interrupted at step " + std::to_string(progress_.step) +
+                         "; saved a checkpoint (resume with --resume)";
+        break;
+      }
+      value = sums[0] / group_->world_size();
+    }
     double grad_norm = NAN;
     if (std::isfinite(value)) {
       loss.backward();
+      if (group_ != nullptr) group_->average_gradients(optimizer_->param_tensors());
       grad_norm = clip_gradients();
     }
     if (!std::isfinite(value) || !std::isfinite(grad_norm)) {
@@ -232,7 +322,7 @@ TrainResult Trainer::run(const TrainCallbacks& callbacks) {
     const LossRecord record{step, value, config_.train.lr, progress_.seconds, grad_norm};
     log_.push_back(record);
     ++session_records;
-    std::ofstream(csv, std::ios::app) << format_loss_line(record);
+    if (writes_files()) std::ofstream(csv, std::ios::app) << format_loss_line(record);
     if (callbacks.on_step) callbacks.on_step(record, double(step - first_step) / std::max(elapsed(), 1e-9));
     if (step % config_.train.save_every == 0 || step == total) save();
   }
@@ -244,6 +334,7 @@ TrainResult Trainer::run(const TrainCallbacks& callbacks) {
 }
 
 void Trainer::save() {
+  if (!writes_files()) return;
   write_checkpoint(run_dir_,
                    make_checkpoint(*denoiser_, *text_, *optimizer_, progress_, config_, mean_, std_),
                    progress_.step, config_.train.keep_checkpoints);

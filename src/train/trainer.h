@@ -8,6 +8,9 @@
 //   loss.csv, loss.png                the loss log and its curve (train/loss_log.h)
 // Deterministic on the CPU: with the same seed, a run resumed from a checkpoint ends with the
 // same parameters, bit for bit, as one that was never interrupted.
+// Data-parallel (train/distributed.h, train/batch_shard.h): with a group of W ranks each computes
+// its B/W rows of the same global batch, gradients are averaged, and the run matches one process
+// on batch B to float precision; rank 0 alone writes the run folder.
 #include <torch/torch.h>
 
 #include <functional>
@@ -27,6 +30,8 @@
 #include "train/training_set.h"
 
 namespace pcmdm {
+
+class DataParallelGroup;
 
 // The config a run on `dataset` trains with: feature_dim from the data, text_dim from the text
 // encoder, the vocabulary of all the dataset's texts, and the data's identity in `data`. Throws
@@ -53,12 +58,17 @@ struct TrainResult {
 class Trainer {
  public:
   // `config` as from make_run_config. The dataset is not referenced after construction.
-  Trainer(const Dataset& dataset, RunConfig config, std::string run_dir, torch::Device device);
+  // `group` (not owned; null for one process): config.train.batch_size is then the global batch,
+  // a multiple of the world size.
+  Trainer(const Dataset& dataset, RunConfig config, std::string run_dir, torch::Device device,
+          DataParallelGroup* group = nullptr);
 
   // A new run: refuses a folder that already holds one; writes run.json.
   void start();
   // Continues from the newest checkpoint that verifies; a corrupted or truncated one is reported
   // through `on_message` and the previous one used. BadInput when none is usable.
+  // In a group only rank 0 touches the run folder; both calls end with every rank holding rank
+  // 0's weights, optimiser state and progress.
   void resume(const std::function<void(const std::string&)>& on_message = {});
 
   // Trains until config.train.steps (saving every save_every steps and at the end), a stop
@@ -75,7 +85,10 @@ class Trainer {
 
  private:
   torch::Tensor step_loss(const TrainCallbacks& callbacks, int64_t step);
-  double clip_gradients();  // returns the global norm before clipping
+  torch::Tensor shard_loss();  // this rank's share of the global batch's loss
+  double clip_gradients();     // returns the global norm before clipping
+  bool writes_files() const;   // one process, or rank 0 of a group
+  void adopt_root_state();     // every rank: rank 0's weights, optimiser state and progress
 
   RunConfig config_;
   // What the saved model needs from the data set (the samples live in training_set_).
@@ -86,6 +99,7 @@ class Trainer {
   int min_len_ = 0, max_len_ = 0;
   std::string run_dir_;
   torch::Device device_;
+  DataParallelGroup* group_ = nullptr;
   Denoiser denoiser_{nullptr};
   BuiltinTextEncoder text_{nullptr};
   std::optional<AdamW> optimizer_;

@@ -41,10 +41,12 @@ StepDraws draw_step(TrainRng& rng, int64_t rows, int64_t pair_rows, int num_time
 
 namespace {
 
-// x_t ~ q(x_t | x_0) with fresh noise, then x0_hat = Y(x_t, t, text, past).
+// x_t ~ q(x_t | x_0) with the given noise (or fresh noise), then x0_hat = Y(x_t, t, text, past).
 torch::Tensor denoise(DenoiserImpl& denoiser, const GaussianDiffusion& diffusion, const SegmentBatch& seg,
-                      const torch::Tensor& t, const torch::Tensor& text_emb, const torch::Tensor& past) {
-  const torch::Tensor x_t = diffusion.q_sample(seg.x0, t, torch::randn_like(seg.x0));
+                      const torch::Tensor& t, const torch::Tensor& text_emb, const torch::Tensor& past,
+                      const torch::Tensor& noise) {
+  const torch::Tensor x_t =
+      diffusion.q_sample(seg.x0, t, noise.defined() ? noise : torch::randn_like(seg.x0));
   return denoiser.forward(x_t, diffusion.model_timesteps(t), text_emb, past, {}, seg.mask);
 }
 
@@ -61,7 +63,8 @@ ObjectiveTerms pair_objective(DenoiserImpl& denoiser, BuiltinTextEncoderImpl& te
 
   ObjectiveTerms out;
   out.text_first = drop_text(text_emb.slice(0, 0, rows), draws.keep_text_first);
-  const torch::Tensor x0_hat_first = denoise(denoiser, diffusion, batch.first, draws.t, out.text_first, {});
+  const torch::Tensor x0_hat_first = denoise(denoiser, diffusion, batch.first, draws.t, out.text_first, {},
+                                               draws.noise_first);
   out.first = masked_mse(x0_hat_first, batch.first.x0, batch.first.mask);
   if (pairs == 0) {
     out.second = torch::zeros_like(out.first);
@@ -76,7 +79,8 @@ ObjectiveTerms pair_objective(DenoiserImpl& denoiser, BuiltinTextEncoderImpl& te
   }
   const torch::Tensor text_second = drop_text(text_emb.slice(0, rows, rows + pairs), draws.keep_text_second);
   const torch::Tensor x0_hat_second = denoise(denoiser, diffusion, batch.second,
-                                              draws.t.index_select(0, rows_of_pairs), text_second, out.past);
+                                              draws.t.index_select(0, rows_of_pairs), text_second, out.past,
+                                              draws.noise_second);
   out.second = masked_mse(x0_hat_second, batch.second.x0, batch.second.mask);
   out.loss = out.first + out.second;
   return out;

@@ -36,6 +36,9 @@ struct StepDraws {
   torch::Tensor keep_text_first;   // [B] bool, false with probability text_drop_prob
   torch::Tensor keep_text_second;  // [P] bool, the same for segment 2 (independent draws)
   uint64_t torch_seed = 0;         // seeds torch's generators for this step's noise and dropout
+  // The diffusion noise of each segment, shaped as its x0; undefined: drawn from torch's generator
+  // inside pair_objective (data-parallel ranks pass their slice of the global batch's noise).
+  torch::Tensor noise_first, noise_second;
 };
 StepDraws draw_step(TrainRng& rng, int64_t rows, int64_t pair_rows, int num_timesteps, double text_drop_prob);
 

@@ -62,7 +62,8 @@ int64_t TrainingSet::item_at(int64_t k) {
   return order_[size_t(k % n)];
 }
 
-SegmentBatch TrainingSet::pad(const std::vector<const Item*>& rows, int segment, TrainRng& rng) const {
+SegmentBatch TrainingSet::pad(const std::vector<const Item*>& rows, const std::vector<size_t>& phrasings,
+                              int segment) const {
   SegmentBatch b;
   const int64_t count = int64_t(rows.size());
   int64_t longest = 0;
@@ -77,7 +78,7 @@ SegmentBatch TrainingSet::pad(const std::vector<const Item*>& rows, int segment,
     std::memcpy(&x[size_t(r * longest * dim_)], &it.features[size_t(offset) * size_t(dim_)],
                 sizeof(float) * size_t(seg.n_frames) * size_t(dim_));
     lengths.push_back(seg.n_frames);
-    b.texts.push_back(seg.texts[rng.below(seg.texts.size())]);  // one phrasing at random
+    b.texts.push_back(seg.texts[phrasings[size_t(r)]]);
   }
   b.x0 = torch::tensor(x).view({count, longest, dim_});
   b.lengths = torch::tensor(lengths, torch::kInt64);
@@ -85,22 +86,59 @@ SegmentBatch TrainingSet::pad(const std::vector<const Item*>& rows, int segment,
   return b;
 }
 
-TrainBatch TrainingSet::batch(int64_t step, int batch_size, TrainRng& rng) {
-  std::vector<const Item*> rows, pairs;
-  std::vector<int64_t> pair_rows;
+BatchPlan TrainingSet::plan(int64_t step, int batch_size, TrainRng& rng) {
+  BatchPlan p;
   for (int i = 0; i < batch_size; ++i) {
-    const Item* it = &items_[size_t(item_at(step * batch_size + i))];
-    if (it->segments.size() >= 2) {
-      pair_rows.push_back(int64_t(rows.size()));
-      pairs.push_back(it);
-    }
-    rows.push_back(it);
+    const int64_t item = item_at(step * batch_size + i);
+    if (items_[size_t(item)].segments.size() >= 2) p.pair_rows.push_back(i);
+    p.items.push_back(item);
+  }
+  // One phrasing at random per segment: all of segment 1 first, then segment 2 of the pairs.
+  for (const int64_t item : p.items)
+    p.phrasing_first.push_back(rng.below(items_[size_t(item)].segments[0].texts.size()));
+  for (const int64_t row : p.pair_rows)
+    p.phrasing_second.push_back(rng.below(items_[size_t(p.items[size_t(row)])].segments[1].texts.size()));
+  return p;
+}
+
+TrainBatch TrainingSet::materialise(const BatchPlan& plan, int64_t row_begin, int64_t row_end) const {
+  std::vector<const Item*> rows, pairs;
+  std::vector<size_t> phrasings_first(plan.phrasing_first.begin() + row_begin,
+                                      plan.phrasing_first.begin() + row_end),
+      phrasings_second;
+  std::vector<int64_t> pair_rows;
+  for (int64_t r = row_begin; r < row_end; ++r) rows.push_back(&items_[size_t(plan.items[size_t(r)])]);
+  for (size_t k = 0; k < plan.pair_rows.size(); ++k) {
+    const int64_t r = plan.pair_rows[k];
+    if (r < row_begin || r >= row_end) continue;
+    pair_rows.push_back(r - row_begin);
+    pairs.push_back(&items_[size_t(plan.items[size_t(r)])]);
+    phrasings_second.push_back(plan.phrasing_second[k]);
   }
   TrainBatch b;
-  b.first = pad(rows, 0, rng);
-  if (!pairs.empty()) b.second = pad(pairs, 1, rng);
+  b.first = pad(rows, phrasings_first, 0);
+  if (!pairs.empty()) b.second = pad(pairs, phrasings_second, 1);
   b.pair_rows = torch::tensor(pair_rows, torch::kInt64);
   return b;
+}
+
+TrainBatch TrainingSet::batch(int64_t step, int batch_size, TrainRng& rng) {
+  const BatchPlan p = plan(step, batch_size, rng);
+  return materialise(p, 0, p.rows());
+}
+
+int64_t TrainingSet::longest_first(const BatchPlan& plan) const {
+  int64_t longest = 0;
+  for (const int64_t item : plan.items)
+    longest = std::max<int64_t>(longest, items_[size_t(item)].segments[0].n_frames);
+  return longest;
+}
+
+int64_t TrainingSet::longest_second(const BatchPlan& plan) const {
+  int64_t longest = 0;
+  for (const int64_t row : plan.pair_rows)
+    longest = std::max<int64_t>(longest, items_[size_t(plan.items[size_t(row)])].segments[1].n_frames);
+  return longest;
 }
 
 std::vector<std::string> all_texts(const Dataset& dataset) {

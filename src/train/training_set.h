@@ -31,6 +31,17 @@ struct TrainBatch {
   TrainBatch to(torch::Device device) const;
 };
 
+// What a batch is made of, before any features are copied: the sample and phrasing of every
+// row. Data-parallel ranks all draw the plan of the whole (global) batch, so their generators
+// stay in step, and each materialises only its own rows.
+struct BatchPlan {
+  std::vector<int64_t> items;          // per row: index into the training set's items
+  std::vector<size_t> phrasing_first;  // per row: which text of segment 1
+  std::vector<int64_t> pair_rows;      // the rows that are pairs, in order
+  std::vector<size_t> phrasing_second; // per pair row: which text of segment 2
+  int64_t rows() const { return int64_t(items.size()); }
+};
+
 class TrainingSet {
  public:
   // The train split of `dataset` under `source`; BadInput when it holds no sample of that kind.
@@ -43,6 +54,13 @@ class TrainingSet {
   // Rows step * batch_size .. + batch_size - 1 of the endless epoch-by-epoch stream; phrasings
   // are drawn from `rng`.
   TrainBatch batch(int64_t step, int batch_size, TrainRng& rng);
+  // The same in two parts: the plan (all of `rng`'s draws), then the features of rows
+  // [row_begin, row_end) of it, padded to the longest of those rows.
+  BatchPlan plan(int64_t step, int batch_size, TrainRng& rng);
+  TrainBatch materialise(const BatchPlan& plan, int64_t row_begin, int64_t row_end) const;
+  // The longest segment 1 / segment 2 of the plan's rows (0 without pairs).
+  int64_t longest_first(const BatchPlan& plan) const;
+  int64_t longest_second(const BatchPlan& plan) const;
   // The sample at position k of that stream (index into the internal item list).
   int64_t item_at(int64_t k);
 
@@ -58,7 +76,8 @@ class TrainingSet {
   int64_t cached_epoch_ = -1;
   std::vector<int64_t> order_;
 
-  SegmentBatch pad(const std::vector<const Item*>& rows, int segment, TrainRng& rng) const;
+  SegmentBatch pad(const std::vector<const Item*>& rows, const std::vector<size_t>& phrasings,
+                   int segment) const;
 };
 
 // Every text of every sample (all splits), for the vocabulary of the built-in text encoder.

@@ -4,10 +4,13 @@
 //   3. the standard workload: 3 prompts x 3 s at 30 fps, compositional sampling, CFG 2
 //   4. the same workload run the way the reference implementation runs it (every window and every
 //      CFG branch its own forward call, the text encoder re-run at every call), and the ratio.
+//   5. the shipped model as users meet it: the README's 3-prompt demo (`pcmdm generate`) and the
+//      viewer's "type the next action" (one appended segment of a `pcmdm serve` session).
 #include <torch/torch.h>
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <string>
@@ -19,6 +22,8 @@
 #include "model/denoiser.h"
 #include "sampling/compositional_sampler.h"
 #include "sampling/guided_denoiser.h"
+#include "sampling/stream_generator.h"
+#include "serve/stream_session.h"
 #include "text/builtin_text_encoder.h"
 #include "util/error.h"
 
@@ -160,7 +165,40 @@ WorkloadResult run_workload(X0Predictor& model, int steps, bool sequential, torc
 struct BenchArgs {
   bool quick = false;
   std::string device = "cpu";
+  std::string model = "models/default";
 };
+
+void bench_shipped_model(const std::string& dir, torch::Device device, bool quick) {
+  MotionModel model = MotionModel::load(dir, device);
+  const std::vector<Prompt> demo = {{"walk happily", 3}, {"wave right hand", 3}, {"bow", 2}};
+  const DenoiserConfig& c = model.config;
+  std::printf("\nShipped model `%s` (latent %d, %d layers, h = %d): the README's demo, %s -> %s -> %s (8 s), "
+              "compositional, CFG 2.\n\n",
+              dir.c_str(), int(c.latent_dim), int(c.num_layers), int(c.past_frames), demo[0].text.c_str(), demo[1].text.c_str(), demo[2].text.c_str());
+  std::printf("| steps | seconds | real-time factor | network calls |\n|---|---|---|---|\n");
+  for (int steps : quick ? std::vector<int>{10, 50} : std::vector<int>{50, 100, 1000}) {
+    GenerationOptions o;
+    o.steps = steps;
+    auto t0 = Clock::now();
+    const GeneratedMotion g = generate_stream(model, demo, o);
+    const double s = seconds_since(t0);
+    const double motion_seconds = double(g.first_frames.back() + g.n_frames.back()) / g.fps;
+    std::printf("| %d | %.2f | %.1f | %lld |\n", steps, s, motion_seconds / s, (long long)g.network_calls);
+    std::fflush(stdout);
+  }
+  // The viewer's default session (serve/api_requests.h SessionSettings): each prompt typed is one append.
+  const SessionSettings settings;
+  StreamSession session("bench", settings, model);
+  std::printf("\n`pcmdm serve` session, default settings (%s, %d steps, k = %d): seconds until each typed segment "
+              "arrives.\n\n| segment | prompt | seconds of motion | seconds to generate |\n|---|---|---|---|\n",
+              settings.sampler.c_str(), settings.steps, settings.inpaint_frames);
+  for (size_t i = 0; i < demo.size(); ++i) {
+    auto t0 = Clock::now();
+    session.append(model, demo[i], nullptr);
+    std::printf("| %zu | %s | %.0f | %.2f |\n", i + 1, demo[i].text.c_str(), demo[i].seconds, seconds_since(t0));
+    std::fflush(stdout);
+  }
+}
 
 void run_bench(const BenchArgs& a) {
   torch::InferenceMode inference;
@@ -225,6 +263,12 @@ void run_bench(const BenchArgs& a) {
       std::fflush(stdout);
     }
   }
+  if (a.model.empty()) return;
+  if (!std::filesystem::exists(a.model + "/model.json")) {
+    std::printf("\n(no model at %s: section 5 skipped; pass --model DIR)\n", a.model.c_str());
+    return;
+  }
+  bench_shipped_model(a.model, device, a.quick);
 }
 
 void setup(CLI::App& app) {
@@ -232,6 +276,8 @@ void setup(CLI::App& app) {
   auto* sub = app.add_subcommand("bench", "Measure sampling speed against the machine's limit and the reference loop");
   sub->add_flag("--quick", a->quick, "A short run (about a minute): 10 steps, short timings");
   sub->add_option("--device", a->device, "cpu or cuda")->capture_default_str();
+  sub->add_option("--model", a->model, "Trained model for section 5 (the demo and a serve session); \"\" skips it")
+      ->capture_default_str();
   sub->callback([a] { run_bench(*a); });
 }
 

@@ -3,6 +3,7 @@
 
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "cli/command.h"
@@ -10,6 +11,7 @@
 #include "train/cpu_threads.h"
 #include "data/dataset_file.h"
 #include "eval/protocol.h"
+#include "eval/sweep.h"
 #include "util/error.h"
 #include "util/interrupt.h"
 #include "util/progress.h"
@@ -18,7 +20,7 @@ namespace pcmdm::cli {
 namespace {
 
 struct EvalArgs {
-  std::string model, model_mdm, evaluator, data, out, samplers = "all", stream = "both", device = "cpu";
+  std::string model, model_mdm, evaluator, data, out, samplers = "all", stream = "both", device = "cpu", sweep;
   EvalOptions options;
   bool quiet = false;
 };
@@ -46,7 +48,12 @@ void run(EvalArgs a) {
               "expected pairs, mixed or both");
   a.options.pairs_stream = a.stream != "mixed";
   a.options.mixed_stream = a.stream != "pairs";
-  const std::vector<std::string> variants = parse_variants(a.samplers);
+  std::vector<std::string> variants = parse_variants(a.samplers);
+  std::optional<SweepSpec> sweep;
+  if (!a.sweep.empty()) {
+    sweep = parse_sweep(a.sweep, "--sweep");
+    variants = sweep_variants(*sweep, variants);
+  }
 
   // Each model's kind comes from its config: past_frames = 0 is MDM, otherwise PCMDM.
   std::vector<std::unique_ptr<MotionModel>> models;
@@ -72,6 +79,17 @@ void run(EvalArgs a) {
     if (!progress) progress = std::make_unique<Progress>("eval: streams", total, !a.quiet);
     progress->update(done, what);
   };
+  if (sweep) {
+    const SweepResult result = run_sweep(evaluator, data, methods, a.options, *sweep);
+    if (progress) progress->finish();
+    const std::vector<std::string> pngs = write_sweep(a.out, result);
+    if (!a.quiet) {
+      std::printf("%s\nwrote %s/sweep.md, sweep.json", sweep_markdown(result).c_str(), a.out.c_str());
+      for (const std::string& png : pngs) std::printf(", %s", png.c_str());
+      std::printf("\n");
+    }
+    return;
+  }
   const EvalReport report = run_evaluation(evaluator, data, methods, a.options);
   if (progress) progress->finish();
   write_report(a.out, report);
@@ -102,6 +120,9 @@ void setup(CLI::App& app) {
   sub->add_option("--jerk-window", a->options.jerk_window, "Frames around each transition for Peak Jerk / AUJ")
       ->capture_default_str();
   sub->add_option("--seed", a->options.seed, "Random seed")->capture_default_str();
+  sub->add_option("--sweep", a->sweep,
+                  "Ablation (paper Sec. 5.5): KNOB=V1,V2,... with KNOB inpaint-frames, transition-frames or guidance; "
+                  "writes sweep.md/json and one figure per stream");
   sub->add_option("--device", a->device, "cpu or cuda")->capture_default_str();
   sub->add_option("--out", a->out, "Report folder")->required();
   sub->add_flag("--quiet", a->quiet, "No progress output");

@@ -178,7 +178,7 @@ void run_launch(const LaunchArgs& a) {
         failed = true;
         exit_code = code;
         kill_at = clock::now() + std::chrono::milliseconds(int64_t(a.grace * 1000));
-        if (running() > 0)
+        if (running() > 0 && forwarded == 0)  // not after a Ctrl-C: then all stop with 130
           std::fprintf(stderr,
                        "pcmdm launch: rank %d (pid %d) %s %d; the other ranks stop (killed after %g s)\n",
                        it->rank, int(pid), WIFEXITED(status) ? "exited with code" : "was killed by signal",

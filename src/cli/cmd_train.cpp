@@ -115,7 +115,7 @@ torch::Device rank_device(torch::Device device, const std::string& name, const D
   const char* local = std::getenv("LOCAL_RANK");
   const int index = local != nullptr && *local != '\0' ? std::atoi(local) : d.rank;
   const int count = int(torch::cuda::device_count());
-  return torch::Device(torch::kCUDA, int8_t(count > 0 ? index % count : 0));
+  return torch::Device(torch::kCUDA, c10::DeviceIndex(count > 0 ? index % count : 0));
 }
 
 // Rank 0 resolves the run's config (flags, config file, the stored run) and every rank takes it,

@@ -31,6 +31,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 int port = 0;
 pid_t server_pid = 0;
+thread_local int last_status = 0;  // of the client's latest answer (0: none), for the tally
 
 int connect_loopback() {
   const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
@@ -96,6 +97,7 @@ Reply exchange(const std::string& raw) {
   Reply r;
   if (send_all(fd, raw)) r = parse_reply(read_all(fd));
   ::close(fd);
+  last_status = r.status;
   return r;
 }
 
@@ -203,6 +205,7 @@ bool slow_client(std::mt19937&) {
   }
   const Reply r = parse_reply(read_all(fd));
   ::close(fd);
+  last_status = r.status;
   return r.status == 200;
 }
 
@@ -213,6 +216,7 @@ bool hang_up_mid_request(std::mt19937& rng) {
   const std::string raw = request("POST", "/api/generate", kGenerate + std::string(1000 - kGenerate.size(), ' '));
   send_all(fd, raw.substr(0, 1 + rng() % (raw.size() - 1)));
   ::close(fd);
+  last_status = 0;
   return true;
 }
 
@@ -223,6 +227,7 @@ bool hang_up_mid_response(std::mt19937&) {
   send_all(fd, request("POST", "/api/generate", kGenerate));
   std::this_thread::sleep_for(std::chrono::milliseconds(20));
   ::close(fd);
+  last_status = 0;
   return true;
 }
 
@@ -242,6 +247,7 @@ constexpr int kNumKinds = sizeof kKinds / sizeof kKinds[0];
 struct Tally {
   int sent = 0, wrong = 0;
   double worst_ms = 0;
+  std::map<int, int> statuses;  // HTTP status of the last answer of each request (0: none)
 };
 
 }  // namespace
@@ -291,6 +297,7 @@ int main(int argc, char** argv) {
           Tally& t = tally[k.name];
           ++t.sent;
           t.wrong += !ok;
+          ++t.statuses[last_status];
           t.worst_ms = std::max(t.worst_ms, ms);
         }
       });
@@ -303,6 +310,7 @@ int main(int argc, char** argv) {
       sent += t.sent, wrong += t.wrong;
       Tally& all = total[name];
       all.sent += t.sent, all.wrong += t.wrong, all.worst_ms = std::max(all.worst_ms, t.worst_ms);
+      for (auto [status, n] : t.statuses) all.statuses[status] += n;
     }
     all_wrong += wrong;
     const bool alive = ::kill(server_pid, 0) == 0;
@@ -310,8 +318,12 @@ int main(int argc, char** argv) {
                 sent, seconds, wrong, alive ? "alive" : "GONE", rss_kib(server_pid), threads_of(server_pid));
     if (!alive) return 1;
   }
-  std::printf("%-40s %8s %8s %12s\n", "request kind", "sent", "wrong", "slowest ms");
-  for (auto& [name, t] : total) std::printf("%-40s %8d %8d %12.0f\n", name.c_str(), t.sent, t.wrong, t.worst_ms);
+  std::printf("%-40s %6s %6s %8s  %s\n", "request kind", "sent", "wrong", "slowest", "answers (HTTP status x count)");
+  for (auto& [name, t] : total) {
+    std::string answers;
+    for (auto [status, n] : t.statuses) answers += (status ? std::to_string(status) : "none") + "x" + std::to_string(n) + " ";
+    std::printf("%-40s %6d %6d %6.0fms  %s\n", name.c_str(), t.sent, t.wrong, t.worst_ms, answers.c_str());
+  }
   const Reply last = exchange(request("POST", "/api/generate", kGenerate));
   const bool same = last.status == 200 && nlohmann::json::parse(last.body)["joints"] == reference_joints;
   std::printf("after the load: generation %s the one before it\n", same ? "equals" : "DIFFERS FROM");

@@ -57,7 +57,7 @@ TEST(BatchShard, ShardsOfAPlanAreTheRowsOfTheWholeBatch) {
 
 // The heart of data-parallel training: the mean over ranks of their weighted losses, and of their
 // gradients, is the loss and the gradient of one process on the whole batch.
-TEST(BatchShard, MeanOfRankLossesAndGradientsIsTheWholeBatchs) {
+TEST(BatchShard, MeanOverRanksIsTheWholeBatchLossAndGradient) {
   const Dataset data = synthetic_dataset(3, 4);
   RunConfig config = make_run_config(data, tiny_run_config(0.0), "synthetic.pcd");
   torch::manual_seed(1);

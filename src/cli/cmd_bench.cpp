@@ -166,6 +166,7 @@ struct BenchArgs {
   bool quick = false;
   std::string device = "cpu";
   std::string model = "models/default";
+  std::vector<int> steps;  // empty: 50 and 1000 (--quick: 10)
 };
 
 void bench_shipped_model(const std::string& dir, torch::Device device, bool quick) {
@@ -205,7 +206,9 @@ void run_bench(const BenchArgs& a) {
   const torch::Device device = parse_device(a.device);
   const std::string threads = configure_cpu_threads();
   const double min_seconds = a.quick ? 0.5 : 2.0;
-  const std::vector<int> step_counts = a.quick ? std::vector<int>{10} : std::vector<int>{50, 1000};
+  const std::vector<int> step_counts =
+      !a.steps.empty() ? a.steps : a.quick ? std::vector<int>{10} : std::vector<int>{50, 1000};
+  for (int s : step_counts) check_input(s >= 1 && s <= 1000, "--steps", "step counts must lie in [1, 1000]");
   const std::vector<std::string> prompts = {"walk forward", "wave right hand", "bow"};
   WordTokenizer tokenizer = WordTokenizer::build(prompts);
 
@@ -276,6 +279,8 @@ void setup(CLI::App& app) {
   auto* sub = app.add_subcommand("bench", "Measure sampling speed against the machine's limit and the reference loop");
   sub->add_flag("--quick", a->quick, "A short run (about a minute): 10 steps, short timings");
   sub->add_option("--device", a->device, "cpu or cuda")->capture_default_str();
+  sub->add_option("--steps", a->steps, "Step counts of the standard workload (default 50 and 1000; --quick: 10)")
+      ->delimiter(',');
   sub->add_option("--model", a->model, "Trained model for section 5 (the demo and a serve session); \"\" skips it")
       ->capture_default_str();
   sub->callback([a] { run_bench(*a); });

@@ -7,6 +7,7 @@
 #include "cli/device.h"
 #include "render/render.h"
 #include "sampling/stream_generator.h"
+#include "train/cpu_threads.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
 #include "util/interrupt.h"
@@ -29,6 +30,7 @@ void run_generate(const GenerateArgs& a) {
   for (const auto& p : a.prompts) prompts.push_back(parse_prompt_argument(p));
   if (!a.prompts_file.empty()) prompts = parse_prompts_json(read_file(a.prompts_file), a.prompts_file);
 
+  configure_cpu_threads();  // one owner for the cores (train/cpu_threads.h), as every other command
   const torch::Device device = parse_device(a.device);
   MotionModel model = MotionModel::load(a.model, device);
   install_interrupt_handler();

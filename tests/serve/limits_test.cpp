@@ -2,6 +2,7 @@
 // server keeps serving afterwards.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <thread>
 
 #include "serve_fixture.h"
@@ -147,12 +148,15 @@ TEST(ServeLimitsOwnServer, IdleSessionsExpire) {
 
 // Waits until the server reports a generation running (the slow request has its turn).
 void wait_until_running(LiveServer& s) {
-  for (int i = 0; i < 4000; ++i) {
+  // A deadline, not a count of polls: on a loaded CI machine the worker's request can take seconds
+  // to reach the server.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (std::chrono::steady_clock::now() < deadline) {
     Reply h = s.get("/api/health");
     if (h.json.is_object() && h.json["running"] == 1) return;
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
-  FAIL() << "the slow generation never started";
+  FAIL() << "the slow generation never started within 120 s";
 }
 
 json slow_request() {

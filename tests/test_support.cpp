@@ -2,8 +2,11 @@
 
 #include <unistd.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 namespace pcmdm::testing {
 
@@ -20,6 +23,76 @@ std::string make_temp_dir(const std::string& tag) {
                             ("pcmdm-test-" + tag + "-" + std::to_string(::getpid()));
   std::filesystem::create_directories(p);
   return p.string();
+}
+
+namespace {
+// Debian 12's importer opens files with mode 'rU', which Python 3.11 rejects: drop the 'U'.
+const char* kScript = R"PY(
+import builtins, sys
+_open = builtins.open
+def _open_without_u(file, mode='r', *args, **kwargs):
+    if isinstance(mode, str):
+        mode = mode.replace('U', '')
+    return _open(file, mode, *args, **kwargs)
+builtins.open = _open_without_u
+
+import bpy
+path = sys.argv[sys.argv.index('--') + 1]
+bpy.context.scene.frame_start = 1
+bpy.context.scene.frame_end = 1  # the importer only ever extends the scene's range
+bpy.ops.import_anim.bvh(filepath=path, update_scene_fps=True, update_scene_duration=True)
+arm = [o for o in bpy.context.scene.objects if o.type == 'ARMATURE'][0]
+scene = bpy.context.scene
+print('PCMDM bones %d' % len(arm.data.bones))
+print('PCMDM frames %d %d' % (scene.frame_start, scene.frame_end))
+action = arm.animation_data.action
+print('PCMDM action %d %d' % (round(action.frame_range[0]), round(action.frame_range[1])))
+print('PCMDM fps %.6f' % (scene.render.fps / scene.render.fps_base))
+for frame in (round(action.frame_range[0]), round(action.frame_range[1])):
+    scene.frame_set(frame)
+    for bone in arm.pose.bones:
+        h = arm.matrix_world @ bone.head
+        print('PCMDM head %d %s %.6f %.6f %.6f' % (frame, bone.name, h.x, h.y, h.z))
+)PY";
+
+}  // namespace
+
+std::string run_command(const std::string& command) {
+  std::string out;
+  FILE* p = ::popen(command.c_str(), "r");
+  if (!p) return out;
+  char buf[4096];
+  size_t n;
+  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
+  ::pclose(p);
+  return out;
+}
+
+bool blender_on_path() { return std::system("command -v blender > /dev/null 2>&1") == 0; }
+
+BlenderImport blender_import_bvh(const std::string& bvh_path, const std::string& work_dir) {
+  const std::string script = work_dir + "/import.py";
+  std::ofstream(script) << kScript;
+  BlenderImport r;
+  r.output = run_command("timeout 300 blender -b --factory-startup --python '" + script + "' -- '" + bvh_path + "' 2>&1");
+  std::istringstream lines(r.output);
+  for (std::string line; std::getline(lines, line);) {
+    std::istringstream in(line);
+    std::string tag, what;
+    if (!(in >> tag >> what) || tag != "PCMDM") continue;
+    if (what == "bones") in >> r.bones;
+    if (what == "frames") in >> r.scene_first >> r.scene_last;
+    if (what == "action") in >> r.action_first >> r.action_last;
+    if (what == "fps") in >> r.fps;
+    if (what == "head") {
+      int frame;
+      std::string name;
+      std::array<double, 3> p;
+      in >> frame >> name >> p[0] >> p[1] >> p[2];
+      r.heads[{frame, name}] = p;
+    }
+  }
+  return r;
 }
 
 }  // namespace pcmdm::testing

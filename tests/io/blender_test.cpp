@@ -15,81 +15,22 @@
 namespace pcmdm {
 namespace {
 
-// Debian 12's importer opens files with mode 'rU', which Python 3.11 rejects: drop the 'U'.
-const char* kScript = R"PY(
-import builtins, sys
-_open = builtins.open
-def _open_without_u(file, mode='r', *args, **kwargs):
-    if isinstance(mode, str):
-        mode = mode.replace('U', '')
-    return _open(file, mode, *args, **kwargs)
-builtins.open = _open_without_u
-
-import bpy
-path = sys.argv[sys.argv.index('--') + 1]
-bpy.context.scene.frame_start = 1
-bpy.context.scene.frame_end = 1  # the importer only ever extends the scene's range
-bpy.ops.import_anim.bvh(filepath=path, update_scene_fps=True, update_scene_duration=True)
-arm = [o for o in bpy.context.scene.objects if o.type == 'ARMATURE'][0]
-scene = bpy.context.scene
-print('PCMDM bones %d' % len(arm.data.bones))
-print('PCMDM frames %d %d' % (scene.frame_start, scene.frame_end))
-action = arm.animation_data.action
-print('PCMDM action %d %d' % (round(action.frame_range[0]), round(action.frame_range[1])))
-print('PCMDM fps %.6f' % (scene.render.fps / scene.render.fps_base))
-for frame in (round(action.frame_range[0]), round(action.frame_range[1])):
-    scene.frame_set(frame)
-    for bone in arm.pose.bones:
-        h = arm.matrix_world @ bone.head
-        print('PCMDM head %d %s %.6f %.6f %.6f' % (frame, bone.name, h.x, h.y, h.z))
-)PY";
-
-bool blender_on_path() { return std::system("command -v blender > /dev/null 2>&1") == 0; }
-
-std::string run(const std::string& command) {
-  std::string out;
-  FILE* p = ::popen(command.c_str(), "r");
-  if (!p) return out;
-  char buf[4096];
-  size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
-  ::pclose(p);
-  return out;
-}
-
 TEST(Blender, ImportsBandaiClipWrittenByProject) {
-  if (!blender_on_path()) GTEST_SKIP() << "blender is not on PATH (apt-get install blender)";
+  if (!testing::blender_on_path()) GTEST_SKIP() << "blender is not on PATH (apt-get install blender)";
   const std::string shared = testing::shared_dir();
   const std::string src = shared + "/data/bandai/ds2/data/dataset-2_wave-left-hand_elderly_001.bvh";
   if (shared.empty() || !file_exists(src)) GTEST_SKIP() << "Bandai data not found under ../shared/data/bandai";
 
   const BvhClip clip = read_bvh(src);
   const std::string dir = testing::make_temp_dir("blender");
-  const std::string bvh = dir + "/written.bvh", script = dir + "/import.py";
+  const std::string bvh = dir + "/written.bvh";
   write_bvh(bvh, clip.skeleton, clip.motion);
-  write_file_atomic(script, kScript);
-  const std::string out = run("timeout 300 blender -b --factory-startup --python '" + script + "' -- '" + bvh + "' 2>&1");
-
-  int bones = -1, first = -1, last = -1, action_first = -1, action_last = -1;
-  double fps = -1;
-  std::map<std::pair<int, std::string>, Vec3> heads;
-  std::istringstream lines(out);
-  for (std::string line; std::getline(lines, line);) {
-    std::istringstream in(line);
-    std::string tag, what;
-    if (!(in >> tag >> what) || tag != "PCMDM") continue;
-    if (what == "bones") in >> bones;
-    if (what == "frames") in >> first >> last;
-    if (what == "action") in >> action_first >> action_last;
-    if (what == "fps") in >> fps;
-    if (what == "head") {
-      int frame;
-      std::string name;
-      Vec3 h;
-      in >> frame >> name >> h[0] >> h[1] >> h[2];
-      heads[{frame, name}] = h;
-    }
-  }
+  const testing::BlenderImport imported = testing::blender_import_bvh(bvh, dir);
+  const int bones = imported.bones, first = imported.scene_first, last = imported.scene_last;
+  const int action_first = imported.action_first, action_last = imported.action_last;
+  const double fps = imported.fps;
+  const auto& heads = imported.heads;
+  const std::string& out = imported.output;
   ASSERT_EQ(bones, clip.skeleton.n_joints()) << out;
   EXPECT_EQ(bones, 21);
   // The animation covers exactly the clip; Blender 3.4 sets the scene's end one frame past it.

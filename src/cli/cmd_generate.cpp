@@ -19,11 +19,11 @@ namespace {
 struct GenerateArgs {
   std::string model, prompts_file, out, device = "cpu";
   std::vector<std::string> prompts;
-  // 50 respaced steps by default: on the shipped model they scored better than the full
-  // 1000-step chain on FID, R-precision and Transition Distance, 20x faster (docs/PERFORMANCE.md).
+  // 20 respaced steps by default: on the shipped model they scored better than 50, 100 and the
+  // full 1000-step chain on FID, R-precision and Transition Distance (docs/PERFORMANCE.md).
   GenerationOptions options = [] {
     GenerationOptions o;
-    o.steps = 50;
+    o.steps = 20;
     return o;
   }();
   bool render = false, quiet = false;
@@ -65,7 +65,7 @@ void setup(CLI::App& app) {
   sub->add_option("--prompts", a->prompts_file, "JSON file: [{\"text\": \"walk forward\", \"seconds\": 3}, ...]");
   sub->add_option("--sampler", a->options.sampler, "independent|autoregressive|inpainting|compositional")
       ->capture_default_str();
-  sub->add_option("--steps", a->options.steps, "Diffusion steps: 1000 (the full chain) or fewer (respaced; 20-50 beat 1000 on the shipped model, docs/PERFORMANCE.md)")
+  sub->add_option("--steps", a->options.steps, "Diffusion steps: 1000 (the full chain) or fewer (respaced; 20 scored best on the shipped model, docs/PERFORMANCE.md)")
       ->capture_default_str();
   sub->add_flag("--ddim", a->options.ddim, "DDIM steps on the respaced chain instead of ancestral sampling");
   sub->add_option("--guidance", a->options.guidance_scale, "Classifier-free guidance scale s (Eq. 5)")

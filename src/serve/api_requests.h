@@ -23,7 +23,7 @@ GenerateRequest parse_generate_request(const std::string& body, const ServeLimit
 // POST /api/sessions: fixed for the session's lifetime.
 struct SessionSettings {
   std::string sampler = "inpainting";  // inpainting | autoregressive | independent
-  int steps = 50;
+  int steps = 20;  // ServeLimits::default_steps
   bool ddim = false;
   double guidance_scale = 2.0;
   uint64_t seed = 0;

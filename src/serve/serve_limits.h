@@ -16,7 +16,7 @@ struct ServeLimits {
   int max_queued_jobs = 4;              // waiting for a turn; 503 beyond
   int max_event_streams = 16;           // open GET .../events connections, all sessions; 503 beyond
   int min_steps = 1, max_steps = 1000;  // diffusion steps per request
-  int default_steps = 50;               // respaced: a segment in about a second on 2 cores (small model)
+  int default_steps = 20;               // respaced; scored best on the shipped model (docs/PERFORMANCE.md)
   int max_inpaint_frames = 10;
   int max_transition_frames = 30;
 };

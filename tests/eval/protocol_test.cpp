@@ -7,32 +7,12 @@
 #include "eval/evaluator_training.h"
 #include "eval/protocol.h"
 #include "synthetic_data.h"
+#include "tiny_models.h"
 #include "test_support.h"
 #include "util/atomic_file.h"
 
 namespace pcmdm {
 namespace {
-
-MotionModel tiny_model(const Dataset& d, int past_frames, uint64_t seed) {
-  torch::manual_seed(seed);
-  MotionModel m;
-  m.config.feature_dim = d.dim;
-  m.config.latent_dim = 32, m.config.num_heads = 2, m.config.ff_dim = 64, m.config.num_layers = 1;
-  m.config.past_frames = past_frames, m.config.text_dim = 32, m.config.max_frames = 64;
-  m.denoiser = Denoiser(m.config);
-  BuiltinTextEncoderConfig tc;
-  tc.word_dim = 16, tc.num_layers = 1, tc.num_heads = 2, tc.ff_dim = 32, tc.dim = 32;
-  auto text = BuiltinTextEncoder(tc, WordTokenizer::build(text_vocabulary(d)));
-  m.text_module = text.ptr();
-  m.text_encoder = text.ptr();
-  m.mean = d.mean, m.std = d.std;
-  m.skeleton = d.skeleton;
-  m.fps = d.fps;
-  m.feature_options = d.feature_options;
-  m.min_frames = d.min_len, m.max_frames = d.max_len;
-  m.denoiser->eval(), text->eval();
-  return m;
-}
 
 TEST(EvalProtocol, MotionTrackOfFeaturesMatchesTheSourceMotionJoints) {
   const Dataset d = testing::synthetic_dataset(1, 0, 0, 0);
@@ -63,7 +43,7 @@ TEST(EvalProtocol, RecanonicalisedSegmentOfARealStreamEqualsTheClipFeatures) {
 
 TEST(EvalProtocol, PaperRowsFollowTheModelsGiven) {
   const Dataset d = testing::synthetic_dataset(1, 0, 0, 0);
-  MotionModel mdm = tiny_model(d, 0, 1), pc = tiny_model(d, 5, 2);
+  MotionModel mdm = testing::tiny_model(d, 0, 1), pc = testing::tiny_model(d, 5, 2);
   EXPECT_FALSE(is_pcmdm(mdm));
   EXPECT_TRUE(is_pcmdm(pc));
   const auto all = paper_methods(&mdm, &pc, {});
@@ -81,12 +61,8 @@ TEST(EvalProtocol, PaperRowsFollowTheModelsGiven) {
 
 TEST(EvalProtocol, EndToEndOnTinyModelsWritesBothTablesForBothStreams) {
   const Dataset d = testing::synthetic_dataset(2, 2, 1, 2);
-  MotionModel mdm = tiny_model(d, 0, 1), pc = tiny_model(d, 5, 2);
-  EvaluatorTrainingOptions eo;
-  eo.config.latent_dim = 32, eo.config.num_heads = 2, eo.config.ff_dim = 64, eo.config.num_layers = 1;
-  eo.config.embed_dim = 16, eo.config.text.word_dim = 16, eo.config.text.num_layers = 1;
-  eo.config.text.num_heads = 2, eo.config.text.ff_dim = 32;
-  eo.steps = 2;
+  MotionModel mdm = testing::tiny_model(d, 0, 1), pc = testing::tiny_model(d, 5, 2);
+  const EvaluatorTrainingOptions eo = testing::tiny_evaluator_options(2);
   const std::string eval_dir = testing::make_temp_dir("eval_e2e_evaluator");
   EvaluatorTrainer trainer(d, eval_dir, eo, false);
   trainer.step(), trainer.step();

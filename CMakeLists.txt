@@ -157,3 +157,9 @@ endif()
 add_executable(pcmdm_load_test ${CMAKE_SOURCE_DIR}/bench/load_test.cpp)
 target_link_libraries(pcmdm_load_test PRIVATE nlohmann_json::nlohmann_json Threads::Threads)
 set_target_properties(pcmdm_load_test PROPERTIES EXCLUDE_FROM_ALL ON)
+
+# Operator-level profile of the denoiser's forward (docs/PERFORMANCE.md "Where the time goes").
+add_executable(pcmdm_profile_forward ${CMAKE_SOURCE_DIR}/bench/profile_forward.cpp)
+target_link_libraries(pcmdm_profile_forward PRIVATE pcmdm_model pcmdm_train)
+pcmdm_use_torch_pch(pcmdm_profile_forward)
+set_target_properties(pcmdm_profile_forward PROPERTIES EXCLUDE_FROM_ALL ON)

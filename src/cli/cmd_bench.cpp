@@ -3,17 +3,20 @@
 //   2. the denoiser's forward: tokens/s and achieved FLOP/s as a fraction of (1)
 //   3. the standard workload: 3 prompts x 3 s at 30 fps, compositional sampling, CFG 2
 //   4. the same workload run the way the reference implementation runs it (every window and every
-//      CFG branch its own forward call, the text encoder re-run at every call), and the ratio.
+//      CFG branch its own forward call, the CLIP text tower re-run at every call), the ratio, and
+//      what each change from that loop to ours buys on its own.
 //   5. the shipped model as users meet it: the README's 3-prompt demo (`pcmdm generate`) and the
 //      viewer's "type the next action" (one appended segment of a `pcmdm serve` session).
 #include <torch/torch.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <string>
+#include <tuple>
 
 #include "cli/command.h"
 #include "cli/device.h"
@@ -24,7 +27,7 @@
 #include "sampling/guided_denoiser.h"
 #include "sampling/stream_generator.h"
 #include "serve/stream_session.h"
-#include "text/builtin_text_encoder.h"
+#include "text/clip_text_model.h"
 #include "util/error.h"
 
 namespace pcmdm::cli {
@@ -106,22 +109,54 @@ ForwardTiming time_forward(Denoiser& net, int64_t batch, int64_t frames, torch::
   return {per_call, batch * tokens / per_call, denoiser_flops(c, batch, tokens) / per_call};
 }
 
-// The reference implementation's loop: each window and each CFG branch is its own forward call,
-// and the text encoder runs inside every call (MDM encodes the prompt in forward()).
-class ReferenceStylePredictor : public X0Predictor {
+// The paper's text encoder as the reference implementation runs it: CLIP ViT-B/32's text tower
+// (random weights: the speed is the same) over 77 tokens per prompt, as MDM's encode_text does.
+class ClipPromptEncoder {
  public:
-  ReferenceStylePredictor(Denoiser net, BuiltinTextEncoder text, const GaussianDiffusion& d,
-                          std::vector<std::string> prompts, double scale)
-      : net_(std::move(net)), text_(std::move(text)), diffusion_(d), prompts_(std::move(prompts)), scale_(scale) {}
+  ClipPromptEncoder(size_t prompts, torch::Device device) : tower_(ClipTextConfig{}) {
+    tower_->to(device);
+    tower_->eval();
+    const ClipTextConfig& c = tower_->config();
+    ids_ = torch::zeros({int64_t(prompts), c.context_length}, torch::kLong);
+    for (int64_t p = 0; p < int64_t(prompts); ++p) {  // <|startoftext|> 3 words <|endoftext|> padding
+      ids_[p][0] = c.vocab_size - 2;
+      for (int64_t w = 1; w <= 3; ++w) ids_[p][w] = 320 + 97 * p + w;
+      ids_[p][4] = c.vocab_size - 1;
+    }
+    ids_ = ids_.to(device);
+    embeddings_ = tower_->forward(ids_);
+  }
+  torch::Tensor embeddings() const { return embeddings_; }     // [P, 512], each prompt once
+  torch::Tensor encode(int64_t prompt) { return tower_->forward(ids_.narrow(0, prompt, 1)); }  // again
+  // Which prompt a row's (cached) embedding belongs to.
+  int64_t prompt_of(const torch::Tensor& row) const {
+    for (int64_t p = 0; p < embeddings_.size(0); ++p)
+      if (torch::equal(embeddings_[p], row)) return p;
+    throw std::logic_error("bench: a text embedding of no prompt");
+  }
+
+ private:
+  ClipTextModel tower_;
+  torch::Tensor ids_, embeddings_;
+};
+
+// The reference implementation's loop: each window and each CFG branch is its own forward call,
+// and (with reencode_text) the text encoder runs inside every call, as MDM's forward() calls
+// encode_text(y['text']) for the conditional and the unconditional branch alike.
+class ReferenceLoopPredictor : public X0Predictor {
+ public:
+  ReferenceLoopPredictor(Denoiser net, ClipPromptEncoder& text, const GaussianDiffusion& d, double scale,
+                         bool reencode_text)
+      : net_(std::move(net)), text_(text), diffusion_(d), scale_(scale), reencode_text_(reencode_text) {}
 
   torch::Tensor predict_x0(const DenoiserInput& in, int64_t step) override {
     std::vector<torch::Tensor> rows;
     for (int64_t b = 0; b < in.x_t.size(0); ++b) {
       auto row = [&](const torch::Tensor& t) { return t.defined() ? t.narrow(0, b, 1) : t; };
       auto timesteps = torch::full({1}, diffusion_.model_timestep(step), torch::dtype(torch::kLong).device(in.x_t.device()));
-      auto text = text_->encode({prompts_.at(size_t(b) % prompts_.size())});
-      auto cond = net_->forward(row(in.x_t), timesteps, text, row(in.past), row(in.has_past), row(in.frame_mask));
-      auto uncond = net_->forward(row(in.x_t), timesteps, torch::zeros_like(text), row(in.past), row(in.has_past),
+      auto text = [&] { return reencode_text_ ? text_.encode(text_.prompt_of(in.text_emb[b])) : row(in.text_emb); };
+      auto cond = net_->forward(row(in.x_t), timesteps, text(), row(in.past), row(in.has_past), row(in.frame_mask));
+      auto uncond = net_->forward(row(in.x_t), timesteps, torch::zeros_like(text()), row(in.past), row(in.has_past),
                                   row(in.frame_mask));
       network_calls_ += 2;
       rows.push_back(uncond + scale_ * (cond - uncond));
@@ -135,10 +170,10 @@ class ReferenceStylePredictor : public X0Predictor {
 
  private:
   Denoiser net_;
-  BuiltinTextEncoder text_;
+  ClipPromptEncoder& text_;
   const GaussianDiffusion& diffusion_;
-  std::vector<std::string> prompts_;
   double scale_;
+  bool reencode_text_;
 };
 
 struct WorkloadResult {
@@ -177,7 +212,7 @@ void bench_shipped_model(const std::string& dir, torch::Device device, bool quic
               "compositional, CFG 2.\n\n",
               dir.c_str(), int(c.latent_dim), int(c.num_layers), int(c.past_frames), demo[0].text.c_str(), demo[1].text.c_str(), demo[2].text.c_str());
   std::printf("| steps | seconds | real-time factor | network calls |\n|---|---|---|---|\n");
-  for (int steps : quick ? std::vector<int>{10, 50} : std::vector<int>{50, 100, 1000}) {
+  for (int steps : quick ? std::vector<int>{10, 20} : std::vector<int>{20, 50, 100, 1000}) {
     GenerationOptions o;
     o.steps = steps;
     auto t0 = Clock::now();
@@ -210,9 +245,8 @@ void run_bench(const BenchArgs& a) {
       !a.steps.empty() ? a.steps : a.quick ? std::vector<int>{10} : std::vector<int>{50, 1000};
   for (int s : step_counts) check_input(s >= 1 && s <= 1000, "--steps", "step counts must lie in [1, 1000]");
   const std::vector<std::string> prompts = {"walk forward", "wave right hand", "bow"};
-  WordTokenizer tokenizer = WordTokenizer::build(prompts);
 
-  std::printf("pcmdm bench (%s, %s%s)\n\n", device.str().c_str(), threads.c_str(),
+  std::printf("pcmdm bench (%s, %s, freed heap memory kept%s)\n\n", device.str().c_str(), threads.c_str(),
               a.quick ? ", --quick" : "");
   std::printf("| model | sgemm GFLOP/s (1) | forward ms, 6 x 97 tokens | tokens/s | GFLOP/s | of (1) |\n");
   std::printf("|---|---|---|---|---|---|\n");
@@ -225,7 +259,7 @@ void run_bench(const BenchArgs& a) {
     c.ff_dim = 1024;
     c.num_heads = 4;
     c.past_frames = 5;
-    c.text_dim = 256;
+    c.text_dim = 512;     // CLIP ViT-B/32
     c.feature_dim = 129;  // Bandai: 21 joints
     configs[name] = c;
     torch::manual_seed(0);
@@ -237,34 +271,59 @@ void run_bench(const BenchArgs& a) {
     std::printf("| %s | %.1f | %.1f | %.0f | %.1f | %.0f%% |\n", name.c_str(), limit / 1e9, f.seconds_per_call * 1e3,
                 f.tokens_per_second, f.flops_per_second / 1e9, 100 * f.flops_per_second / limit);
   }
-  std::printf("\nStandard workload: 3 prompts x 3 s (90 frames) at 30 fps, compositional, L_Tr 2, CFG 2.\n\n");
+  std::printf("\nStandard workload: 3 prompts x 3 s (90 frames) at 30 fps, compositional, L_Tr 2, CFG 2, CLIP "
+              "ViT-B/32 text tower. Batched: one forward call per step, each prompt encoded once. Reference loop: "
+              "one call per window and CFG branch, the text tower re-run in every call (MDM's forward()).\n\n");
   std::printf("| model | steps | batched s | real-time factor | peak MiB | calls | reference-loop s | calls | speed-up |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|\n");
+  ClipPromptEncoder clip(prompts.size(), device);
+  std::vector<SegmentPlan> plan;
+  for (int i = 0; i < 3; ++i) plan.push_back({clip.embeddings()[i], 90});
   for (auto& [name, latent] : models) {
-    const auto& c = configs[name];
     torch::manual_seed(0);
-    Denoiser net(c);
+    Denoiser net(configs[name]);
     net->to(device);
     net->eval();
-    BuiltinTextEncoderConfig tc;
-    tc.dim = c.text_dim;
-    BuiltinTextEncoder text(tc, tokenizer);
-    text->to(device);
-    text->eval();
-    auto emb = text->encode(prompts);
-    std::vector<SegmentPlan> plan;
-    for (int i = 0; i < 3; ++i) plan.push_back({emb[i], 90});
     for (int steps : step_counts) {
       auto diffusion = GaussianDiffusion::cosine(1000, steps, device);
       GuidedDenoiser batched(net, diffusion, 2.0);
       auto fast = run_workload(batched, steps, false, device, plan);
-      ReferenceStylePredictor reference(net, text, diffusion, prompts, 2.0);
+      ReferenceLoopPredictor reference(net, clip, diffusion, 2.0, /*reencode_text=*/true);
       auto slow = run_workload(reference, steps, true, device, plan);
       std::printf("| %s | %d | %.2f | %.2f | %.0f | %lld | %.2f | %lld | %.2fx |\n", name.c_str(), steps, fast.seconds,
                   fast.realtime_factor, fast.peak_mib, (long long)fast.calls, slow.seconds, (long long)slow.calls,
                   slow.seconds / fast.seconds);
       std::fflush(stdout);
     }
+  }
+
+  // What each step from the reference loop to the batched sampler buys, one change at a time.
+  const int steps = *std::min_element(step_counts.begin(), step_counts.end());
+  const std::string name = models.front().first;
+  std::printf("\nFrom the reference loop to the batched sampler, one change at a time (%s, %d steps):\n\n"
+              "| sampler | calls | seconds | speed-up over the row above | over the reference loop |\n"
+              "|---|---|---|---|---|\n", name.c_str(), steps);
+  torch::manual_seed(0);
+  Denoiser net(configs[name]);
+  net->to(device);
+  net->eval();
+  auto diffusion = GaussianDiffusion::cosine(1000, steps, device);
+  ReferenceLoopPredictor reencoding(net, clip, diffusion, 2.0, true), cached(net, clip, diffusion, 2.0, false);
+  GuidedDenoiser per_window(net, diffusion, 2.0), batched(net, diffusion, 2.0);
+  const std::vector<std::tuple<const char*, X0Predictor*, bool>> ladder = {
+      {"reference loop: a call per window and CFG branch, text tower in every call", &reencoding, true},
+      {"+ each prompt encoded once", &cached, true},
+      {"+ both CFG branches in one call", &per_window, true},
+      {"+ all windows in one call per step (the batched sampler)", &batched, false}};
+  double previous = 0, reference_seconds = 0;
+  for (const auto& [label, model, sequential] : ladder) {
+    const auto r = run_workload(*model, steps, sequential, device, plan);
+    if (previous == 0) reference_seconds = r.seconds;
+    std::printf("| %s | %lld | %.2f | %s | %.2fx |\n", label, (long long)r.calls, r.seconds,
+                previous == 0 ? "" : (std::to_string(previous / r.seconds).substr(0, 4) + "x").c_str(),
+                reference_seconds / r.seconds);
+    std::fflush(stdout);
+    previous = r.seconds;
   }
   if (a.model.empty()) return;
   if (!std::filesystem::exists(a.model + "/model.json")) {

@@ -6,6 +6,7 @@
 
 #include "cli/command.h"
 #include "util/error.h"
+#include "util/heap_policy.h"
 
 namespace pcmdm::cli {
 
@@ -28,6 +29,7 @@ void setup_all_commands(CLI::App& app) {
 int main(int argc, char** argv) {
   CLI::App app{"pcmdm: turn a stream of text prompts into one long, coherent 3D human motion"};
   app.require_subcommand(1);
+  pcmdm::keep_freed_heap_memory();  // 1.8x faster CPU forwards (util/heap_policy.h)
   pcmdm::cli::setup_all_commands(app);
   try {
     app.parse(argc, argv);

@@ -41,16 +41,19 @@ fi
 scripts/setup.sh
 build=build-cuda
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$prefix" 2>&1 | tail -n 3 | tee -a "$log"
+# Everything is compiled (the check that the code builds against a CUDA LibTorch); the suites whose
+# tests take PCMDM_TEST_DEVICE=cuda are then run on the GPU. The whole suite: ctest in $build.
 cmake --build "$build" -j"$(nproc)" 2>&1 | tail -n 2 | tee -a "$log"
+say "== tests on cuda (model, diffusion)"
+for suite in test_model test_diffusion; do
+  (cd "$build" && PCMDM_TEST_DEVICE=cuda "./$suite" --gtest_brief=1) 2>&1 | tail -n 5 | tee -a "$log"
+done
 
-# The tests that take PCMDM_TEST_DEVICE=cuda run on the GPU; the rest run as usual.
-say "== tests on cuda"
-(cd "$build" && PCMDM_TEST_DEVICE=cuda ctest --output-on-failure -j"$(nproc)" --timeout 900) 2>&1 | tail -n 25 | tee -a "$log"
-
+# The CPU bench only at 50 steps: its 1000-step reference loop alone takes many minutes.
 say "== pcmdm bench --device cuda $quick"
 "$build/pcmdm" bench --device cuda $quick 2>&1 | tee "$out/bench_cuda.md" | tee -a "$log"
-say "== pcmdm bench --device cpu $quick (same machine, for the ratio)"
-"$build/pcmdm" bench --device cpu $quick 2>&1 | tee "$out/bench_cpu.md" | tee -a "$log"
+say "== pcmdm bench --device cpu --steps 50 (same machine, for the ratio)"
+"$build/pcmdm" bench --device cpu --steps 50 --model "" 2>&1 | tee "$out/bench_cpu.md" | tee -a "$log"
 
 say "== generate on cuda: the README's 3-prompt stream, 50 steps"
 /usr/bin/time -v "$build/pcmdm" generate --model models/default --device cuda --steps 50 --sampler compositional \

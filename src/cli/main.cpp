@@ -1,6 +1,7 @@
 // pcmdm: text streams to long, coherent 3D human motion (PCMDM, ACM MM 2023).
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <utility>
 #include <vector>
 
@@ -29,7 +30,9 @@ void setup_all_commands(CLI::App& app) {
 int main(int argc, char** argv) {
   CLI::App app{"pcmdm: turn a stream of text prompts into one long, coherent 3D human motion"};
   app.require_subcommand(1);
-  pcmdm::keep_freed_heap_memory();  // 1.8x faster CPU forwards (util/heap_policy.h)
+  // 1.7x faster CPU forwards (util/heap_policy.h); PCMDM_GLIBC_HEAP=1 keeps glibc's defaults, for
+  // A/B measurements or where the resident size must shrink after a large request.
+  if (!std::getenv("PCMDM_GLIBC_HEAP")) pcmdm::keep_freed_heap_memory();
   pcmdm::cli::setup_all_commands(app);
   try {
     app.parse(argc, argv);

@@ -9,7 +9,8 @@
 namespace pcmdm {
 
 // mmap only blocks over 128 MiB (a loaded data set, not an activation) and trim the heap only when
-// over 256 MiB of its top is free. Call once, early (`pcmdm` does in main).
+// over 256 MiB of its top is free. Call once, early (`pcmdm` does in main, unless the environment
+// sets PCMDM_GLIBC_HEAP).
 void keep_freed_heap_memory();
 
 }  // namespace pcmdm

@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "model/denoiser.h"
+#include "model/paper_size_config.h"
 #include "train/cpu_threads.h"
 #include "util/heap_policy.h"
 
@@ -78,13 +78,12 @@ int main(int argc, char** argv) {
   if (!glibc_heap) pcmdm::keep_freed_heap_memory();
   torch::InferenceMode inference;
   pcmdm::DenoiserConfig c;
-  c.latent_dim = latent;
-  c.num_layers = 8;
-  c.ff_dim = 1024;
-  c.num_heads = 4;
-  c.past_frames = 5;
-  c.text_dim = 512;
-  c.feature_dim = 129;
+  try {
+    c = pcmdm::paper_size_config(latent);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: --latent %d: %s\n", argv[0], latent, e.what());
+    return 2;
+  }
   torch::manual_seed(0);
   pcmdm::Denoiser net(c);
   net->eval();

@@ -23,6 +23,7 @@
 #include "train/cpu_threads.h"
 #include "diffusion/gaussian_diffusion.h"
 #include "model/denoiser.h"
+#include "model/paper_size_config.h"
 #include "sampling/compositional_sampler.h"
 #include "sampling/guided_denoiser.h"
 #include "sampling/stream_generator.h"
@@ -154,6 +155,7 @@ class ReferenceLoopPredictor : public X0Predictor {
     for (int64_t b = 0; b < in.x_t.size(0); ++b) {
       auto row = [&](const torch::Tensor& t) { return t.defined() ? t.narrow(0, b, 1) : t; };
       auto timesteps = torch::full({1}, diffusion_.model_timestep(step), torch::dtype(torch::kLong).device(in.x_t.device()));
+      // MDM encodes the prompt in both branches (the unconditional one then masks it out).
       auto text = [&] { return reencode_text_ ? text_.encode(text_.prompt_of(in.text_emb[b])) : row(in.text_emb); };
       auto cond = net_->forward(row(in.x_t), timesteps, text(), row(in.past), row(in.has_past), row(in.frame_mask));
       auto uncond = net_->forward(row(in.x_t), timesteps, torch::zeros_like(text()), row(in.past), row(in.has_past),
@@ -251,21 +253,14 @@ void run_bench(const BenchArgs& a) {
   std::printf("| model | sgemm GFLOP/s (1) | forward ms, 6 x 97 tokens | tokens/s | GFLOP/s | of (1) |\n");
   std::printf("|---|---|---|---|---|---|\n");
   std::vector<std::pair<std::string, int>> models = {{"paper 256/8", 256}, {"authors 512/8", 512}};
-  std::map<std::string, DenoiserConfig> configs;
+  std::map<std::string, Denoiser> nets;  // random weights (seed 0): the speed is the same
   for (auto& [name, latent] : models) {
-    DenoiserConfig c;
-    c.latent_dim = latent;
-    c.num_layers = 8;
-    c.ff_dim = 1024;
-    c.num_heads = 4;
-    c.past_frames = 5;
-    c.text_dim = 512;     // CLIP ViT-B/32
-    c.feature_dim = 129;  // Bandai: 21 joints
-    configs[name] = c;
+    const DenoiserConfig c = paper_size_config(latent);
     torch::manual_seed(0);
     Denoiser net(c);
     net->to(device);
     net->eval();
+    nets.emplace(name, net);
     const double limit = sgemm_flops_per_second(c, 6 * 97, device, min_seconds);
     const auto f = time_forward(net, 6, 90, device, min_seconds);
     std::printf("| %s | %.1f | %.1f | %.0f | %.1f | %.0f%% |\n", name.c_str(), limit / 1e9, f.seconds_per_call * 1e3,
@@ -280,10 +275,7 @@ void run_bench(const BenchArgs& a) {
   std::vector<SegmentPlan> plan;
   for (int i = 0; i < 3; ++i) plan.push_back({clip.embeddings()[i], 90});
   for (auto& [name, latent] : models) {
-    torch::manual_seed(0);
-    Denoiser net(configs[name]);
-    net->to(device);
-    net->eval();
+    Denoiser& net = nets.at(name);
     for (int steps : step_counts) {
       auto diffusion = GaussianDiffusion::cosine(1000, steps, device);
       GuidedDenoiser batched(net, diffusion, 2.0);
@@ -303,10 +295,7 @@ void run_bench(const BenchArgs& a) {
   std::printf("\nFrom the reference loop to the batched sampler, one change at a time (%s, %d steps):\n\n"
               "| sampler | calls | seconds | speed-up over the row above | over the reference loop |\n"
               "|---|---|---|---|---|\n", name.c_str(), steps);
-  torch::manual_seed(0);
-  Denoiser net(configs[name]);
-  net->to(device);
-  net->eval();
+  Denoiser& net = nets.at(name);
   auto diffusion = GaussianDiffusion::cosine(1000, steps, device);
   ReferenceLoopPredictor reencoding(net, clip, diffusion, 2.0, true), cached(net, clip, diffusion, 2.0, false);
   GuidedDenoiser per_window(net, diffusion, 2.0), batched(net, diffusion, 2.0);

@@ -6,11 +6,8 @@
 // signal on once to every rank (the first makes them save and stop together, a second exits at
 // once). When a rank fails the others stop on their own (their collectives fail), and any still
 // running after --grace seconds are killed; the launcher exits with the first failure's code.
-#include <arpa/inet.h>
-#include <netinet/in.h>
 #include <signal.h>
 #include <sys/prctl.h>
-#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -26,6 +23,7 @@
 #include <vector>
 
 #include "cli/command.h"
+#include "train/distributed.h"
 #include "util/error.h"
 
 extern char** environ;
@@ -45,23 +43,6 @@ std::atomic<int> last_signal{SIGINT};
 void on_signal(int sig) {
   last_signal = sig;
   signals_received.fetch_add(1);
-}
-
-// A TCP port that was free a moment ago (the ranks' store binds it right after).
-int free_port() {
-  const int fd = socket(AF_INET, SOCK_STREAM, 0);
-  if (fd < 0) fail_internal(std::string("pcmdm launch: socket: ") + std::strerror(errno));
-  sockaddr_in addr{};
-  addr.sin_family = AF_INET;
-  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  socklen_t len = sizeof addr;
-  if (bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0 ||
-      getsockname(fd, reinterpret_cast<sockaddr*>(&addr), &len) != 0) {
-    close(fd);
-    fail_internal(std::string("pcmdm launch: no free port: ") + std::strerror(errno));
-  }
-  close(fd);
-  return ntohs(addr.sin_port);
 }
 
 std::string self_path() {
@@ -107,7 +88,7 @@ struct Rank {
 void run_launch(const LaunchArgs& a) {
   validate(a);
   const int world = a.nproc * a.nnodes;
-  const int port = a.master_port > 0 ? a.master_port : (a.nnodes == 1 ? free_port() : 29500);
+  const int port = a.master_port > 0 ? a.master_port : (a.nnodes == 1 ? free_loopback_port() : 29500);
   const std::string exe = self_path();
   std::vector<std::string> env_base =
       inherited_environment({"RANK", "WORLD_SIZE", "LOCAL_RANK", "LOCAL_WORLD_SIZE", "MASTER_ADDR", "MASTER_PORT"});

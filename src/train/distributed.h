@@ -33,6 +33,10 @@ struct DistributedOptions {
 // malformed value is BadInput naming the variable.
 DistributedOptions apply_distributed_environment(DistributedOptions base);
 
+// A loopback TCP port that was free a moment ago (a store can bind it right after); Internal error
+// when the system gives none.
+int free_loopback_port();
+
 // Whether this build has the NCCL process group (a CUDA LibTorch with c10d NCCL).
 bool nccl_compiled();
 

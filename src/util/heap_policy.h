@@ -3,7 +3,7 @@
 // the kernel at once, and trims the free top of the heap above its trim threshold (both start at
 // 128 KiB and adapt, up to 32 MiB). A denoiser forward frees and re-allocates the same activations
 // (hundreds of KiB to a few MiB) dozens of times, so each call page-faults many of them in again:
-// with glibc's defaults the 256/8 forward took 1.8x as long (docs/PERFORMANCE.md, "Allocator").
+// with glibc's defaults the 256/8 forward took 1.7x as long (docs/PERFORMANCE.md, "Allocator").
 // Keeping freed memory trades that for a resident size that stays near its peak. glibc only;
 // elsewhere this does nothing.
 namespace pcmdm {

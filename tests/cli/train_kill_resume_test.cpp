@@ -45,6 +45,16 @@ int wait_for(pid_t pid) {
   return status;
 }
 
+// The tiny synthetic data set and the tiny run's config file (`pcmdm train --config` form).
+void write_tiny_run_inputs(const std::string& data, const std::string& config) {
+  save_dataset(data, testing::synthetic_dataset(3, 2));
+  const nlohmann::json c = testing::tiny_run_config().to_json();
+  write_file_atomic(config, nlohmann::json{{"denoiser", c["denoiser"]},
+                                           {"text_encoder", c["text_encoder"]["config"]},
+                                           {"train", c["train"]}}
+                                .dump());
+}
+
 std::vector<std::string> train_args(const std::string& data, const std::string& config, const std::string& out) {
   return {"--data", data, "--out", out, "--config", config, "--steps", std::to_string(kSteps),
           "--save-every", "4", "--seed", "3", "--quiet"};
@@ -67,12 +77,7 @@ void expect_same_state(const std::string& a_path, const std::string& b_path) {
 TEST(TrainKillResume, SigkillMidRunThenResumeEndsWithTheUninterruptedParameters) {
   const std::string dir = testing::make_temp_dir("kill_resume");
   const std::string data = dir + "/tiny.pcd", config = dir + "/tiny.json";
-  save_dataset(data, testing::synthetic_dataset(3, 2));
-  const nlohmann::json c = testing::tiny_run_config().to_json();
-  write_file_atomic(config, nlohmann::json{{"denoiser", c["denoiser"]},
-                                           {"text_encoder", c["text_encoder"]["config"]},
-                                           {"train", c["train"]}}
-                                .dump());
+  write_tiny_run_inputs(data, config);
 
   const int reference = wait_for(start_train(train_args(data, config, dir + "/reference")));
   ASSERT_TRUE(WIFEXITED(reference) && WEXITSTATUS(reference) == 0) << "reference run failed";
@@ -102,12 +107,7 @@ TEST(TrainKillResume, SigkillMidRunThenResumeEndsWithTheUninterruptedParameters)
 TEST(TrainKillResume, TruncatedNewestCheckpointFallsBackToThePreviousOne) {
   const std::string dir = testing::make_temp_dir("kill_truncated");
   const std::string data = dir + "/tiny.pcd", config = dir + "/tiny.json";
-  save_dataset(data, testing::synthetic_dataset(3, 2));
-  const nlohmann::json c = testing::tiny_run_config().to_json();
-  write_file_atomic(config, nlohmann::json{{"denoiser", c["denoiser"]},
-                                           {"text_encoder", c["text_encoder"]["config"]},
-                                           {"train", c["train"]}}
-                                .dump());
+  write_tiny_run_inputs(data, config);
   std::vector<std::string> args = train_args(data, config, dir + "/run");
   args[7] = "12";  // --steps 12: checkpoints at 8 and 12 are kept
   ASSERT_EQ(wait_for(start_train(args)), 0);

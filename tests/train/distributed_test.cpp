@@ -1,9 +1,6 @@
 #include "train/distributed.h"
 
-#include <arpa/inet.h>
 #include <gtest/gtest.h>
-#include <netinet/in.h>
-#include <sys/socket.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -14,18 +11,6 @@
 
 namespace pcmdm {
 namespace {
-
-int free_port() {
-  const int fd = socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in addr{};
-  addr.sin_family = AF_INET;
-  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  socklen_t len = sizeof addr;
-  bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr);
-  getsockname(fd, reinterpret_cast<sockaddr*>(&addr), &len);
-  close(fd);
-  return ntohs(addr.sin_port);
-}
 
 DistributedOptions two_ranks(int rank, int port) {
   DistributedOptions o;
@@ -38,7 +23,7 @@ DistributedOptions two_ranks(int rank, int port) {
 
 // Runs `body(group)` as ranks 0 and 1 of one group, in two threads of this process.
 void with_two_ranks(const std::function<void(DataParallelGroup&)>& body) {
-  const int port = free_port();
+  const int port = free_loopback_port();
   std::exception_ptr errors[2];
   std::thread ranks[2];
   for (int r = 0; r < 2; ++r)
@@ -128,7 +113,7 @@ TEST(Distributed, RankZeroStateReachesEveryRank) {
 }
 
 TEST(Distributed, AMissingRankIsAClearErrorNotAHang) {
-  DistributedOptions o = two_ranks(0, free_port());
+  DistributedOptions o = two_ranks(0, free_loopback_port());
   o.timeout_seconds = 1;
   try {
     DataParallelGroup::connect(o, torch::kCPU);

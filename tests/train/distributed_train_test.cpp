@@ -1,11 +1,8 @@
 // End to end: the real `pcmdm train` binary as several processes on loopback (pcmdm launch, or
 // ranks started by hand with RANK / WORLD_SIZE / MASTER_* as on several machines).
-#include <arpa/inet.h>
 #include <fcntl.h>
 #include <gtest/gtest.h>
-#include <netinet/in.h>
 #include <signal.h>
-#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -18,6 +15,7 @@
 #include "data/dataset_file.h"
 #include "test_support.h"
 #include "train/checkpoint.h"
+#include "train/distributed.h"
 #include "train/loss_log.h"
 #include "train_test_data.h"
 #include "util/atomic_file.h"
@@ -94,18 +92,6 @@ int run(const std::vector<std::string>& args, const std::string& log, double sec
   return wait_for(spawn(args, {}, log), seconds);
 }
 
-int free_port() {
-  const int fd = socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in addr{};
-  addr.sin_family = AF_INET;
-  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  socklen_t len = sizeof addr;
-  bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr);
-  getsockname(fd, reinterpret_cast<sockaddr*>(&addr), &len);
-  close(fd);
-  return ntohs(addr.sin_port);
-}
-
 std::string text_of(const std::string& path) { return file_exists(path) ? read_file(path) : ""; }
 
 // The weights (denoiser.*, text.*) of a run's newest checkpoint.
@@ -174,7 +160,7 @@ TEST(DistributedTrain, TwoRanksResumeFromRankZerosCheckpoint) {
 TEST(DistributedTrain, ARankThatDiesStopsTheOtherWithAClearError) {
   const Fixture f;
   const std::string out = f.dir + "/run";
-  const int port = free_port();
+  const int port = free_loopback_port();
   std::vector<std::string> train = f.train(out, 1000000);
   train.insert(train.end(), {"--dist-timeout", "30"});
   auto env = [&](int rank) {

@@ -104,7 +104,7 @@ int main(int argc, char** argv) {
     std::sort(ms.begin(), ms.end());
     std::printf("denoiser %d/8 forward, %lld x %lld frames, %s, %s: median %.1f ms, min %.1f ms (%d calls)\n",
                 latent, (long long)batch, (long long)frames, threads.c_str(),
-                glibc_heap ? "glibc's default heap" : "freed memory kept", ms[ms.size() / 2], ms.front(), reps);
+                pcmdm::heap_policy_name(), ms[ms.size() / 2], ms.front(), reps);
     return 0;
   }
   torch::autograd::profiler::enableProfilerLegacy(

@@ -30,6 +30,7 @@
 #include "serve/stream_session.h"
 #include "text/clip_text_model.h"
 #include "util/error.h"
+#include "util/heap_policy.h"
 
 namespace pcmdm::cli {
 namespace {
@@ -248,7 +249,7 @@ void run_bench(const BenchArgs& a) {
   for (int s : step_counts) check_input(s >= 1 && s <= 1000, "--steps", "step counts must lie in [1, 1000]");
   const std::vector<std::string> prompts = {"walk forward", "wave right hand", "bow"};
 
-  std::printf("pcmdm bench (%s, %s, freed heap memory kept%s)\n\n", device.str().c_str(), threads.c_str(),
+  std::printf("pcmdm bench (%s, %s, %s%s)\n\n", device.str().c_str(), threads.c_str(), heap_policy_name(),
               a.quick ? ", --quick" : "");
   std::printf("| model | sgemm GFLOP/s (1) | forward ms, 6 x 97 tokens | tokens/s | GFLOP/s | of (1) |\n");
   std::printf("|---|---|---|---|---|---|\n");

@@ -13,4 +13,7 @@ namespace pcmdm {
 // sets PCMDM_GLIBC_HEAP).
 void keep_freed_heap_memory();
 
+// "freed heap memory kept" once keep_freed_heap_memory() has run, else "glibc's default heap".
+const char* heap_policy_name();
+
 }  // namespace pcmdm

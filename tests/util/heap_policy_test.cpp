@@ -34,8 +34,10 @@ TEST(HeapPolicy, KeepingFreedMemorySparesThePageFaultsOfEachReallocation) {
 #if !defined(__GLIBC__) || defined(__SANITIZE_ADDRESS__)
   GTEST_SKIP() << "glibc's allocator only";
 #endif
+  EXPECT_STREQ(heap_policy_name(), "glibc's default heap");
   const long glibc_defaults = faults_of_reallocating(64);
   keep_freed_heap_memory();
+  EXPECT_STREQ(heap_policy_name(), "freed heap memory kept");
   faults_of_reallocating(64);  // the first round faults the pages in once
   const long keeping = faults_of_reallocating(64);
   EXPECT_GT(glibc_defaults, 10 * 16000) << "each 64 MiB block should be faulted in again (16384 pages)";

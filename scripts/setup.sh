@@ -6,7 +6,7 @@
 set -euo pipefail
 required=(build-essential cmake pkg-config ccache libtorch-dev libopenblas0-pthread libopenblas-dev libstb-dev fonts-dejavu-core
           nlohmann-json3-dev libcli11-dev libzip-dev zlib1g-dev libpng-dev libgif-dev
-          libcpp-httplib-dev libgtest-dev libbenchmark-dev libgloo-dev)
+          libcpp-httplib-dev libgtest-dev libbenchmark-dev libgloo-dev wordnet-base wordnet-dev)
 optional=()
 want_node=0
 for arg in "$@"; do

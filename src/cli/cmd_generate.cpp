@@ -41,6 +41,7 @@ void run_generate(const GenerateArgs& a) {
   MotionModel model = MotionModel::load(a.model, device);
   install_interrupt_handler();
   GenerationOptions options = a.options;
+  options.on_notice = [](const std::string& notice) { std::fprintf(stderr, "%s\n", notice.c_str()); };
   Progress progress("generate (" + options.sampler + ", " + std::to_string(options.steps) + " steps)", 1000,
                     !a.quiet);
   options.sampler_options.on_step = [&](int done, int total) {
@@ -61,7 +62,9 @@ void setup(CLI::App& app) {
   auto a = std::make_shared<GenerateArgs>();
   auto* sub = app.add_subcommand("generate", "Generate one long motion from a stream of prompts");
   sub->add_option("--model", a->model, "Model folder (model.json + model.safetensors) or checkpoint")->required();
-  sub->add_option("--prompt", a->prompts, "A prompt and its length, \"walk forward:3\" (repeatable, in order)");
+  sub->add_option("--prompt", a->prompts,
+                  "A prompt and its length, \"walk forward:3\" (repeatable, in order); longer than the model's "
+                  "trained segments (up to 3600 s) is generated as consecutive windows of the same text");
   sub->add_option("--prompts", a->prompts_file, "JSON file: [{\"text\": \"walk forward\", \"seconds\": 3}, ...]");
   sub->add_option("--sampler", a->options.sampler, "independent|autoregressive|inpainting|compositional")
       ->capture_default_str();
@@ -77,6 +80,9 @@ void setup(CLI::App& app) {
   sub->add_flag("--sequential-windows", a->options.sampler_options.sequential_windows,
                 "Compositional + PCMDM: each window sees this step's prediction of the previous one "
                 "(the authors' order; N forward calls per step instead of one)");
+  sub->add_flag("--strict-words", a->options.strict_words,
+                "Refuse every word the model's built-in text encoder has not learned, instead of reading it "
+                "through WordNet as the closest word it knows ('stroll' as 'walk')");
   sub->add_option("--seed", a->options.seed, "Random seed")->capture_default_str();
   sub->add_option("--device", a->device, "cpu or cuda")->capture_default_str();
   sub->add_option("--out", a->out, "Output folder")->required();

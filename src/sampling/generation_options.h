@@ -2,6 +2,7 @@
 // How one stream is generated: the sampler, its schedule and its options. Plain C++ (no LibTorch),
 // shared by the command line and the HTTP request parser.
 #include <cstdint>
+#include <functional>
 #include <string>
 
 #include "sampling/sampler_options.h"
@@ -15,6 +16,10 @@ struct GenerationOptions {
   double guidance_scale = 2.0;  // s, Eq. 5
   SamplerOptions sampler_options;
   uint64_t seed = 0;
+  // Closed-vocabulary encoders: read unknown words through WordNet (sampling/prompt_words.h)
+  // unless strict, and tell each reading to on_notice before sampling starts.
+  bool strict_words = false;
+  std::function<void(const std::string&)> on_notice;
 };
 
 }  // namespace pcmdm

@@ -5,12 +5,17 @@
 
 #include "io/bvh.h"
 #include "io/npy.h"
+#include "sampling/prompt_words.h"
+#include "sampling/segment_windows.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
 
 namespace pcmdm {
 
-int frames_for(const MotionModel& model, const Prompt& prompt, int index) {
+namespace {
+
+// Frames for a prompt, checked against [min_frames, max_frames] (max_frames < 0: kMaxPromptSeconds).
+int checked_frames(const MotionModel& model, const Prompt& prompt, int index, int max_frames) {
   const std::string where = "prompt " + std::to_string(index + 1) + " '" + prompt.text + "'";
   check_input(prompt.text.find_first_not_of(" \t\r\n") != std::string::npos, where, "empty prompt");
   check_input(prompt.text.size() <= kMaxPromptChars, where,
@@ -18,11 +23,35 @@ int frames_for(const MotionModel& model, const Prompt& prompt, int index) {
   // Checked before rounding: lround of a huge or NaN product has no meaningful value.
   const bool sane = std::isfinite(prompt.seconds) && prompt.seconds > 0 && prompt.seconds <= kMaxPromptSeconds;
   const int n = sane ? int(std::lround(prompt.seconds * model.fps)) : -1;
-  char range[128];
-  std::snprintf(range, sizeof range, "%.2f s is outside what the model was trained for (%.2f to %.2f s)",
-                prompt.seconds, model.min_frames / model.fps, model.max_frames / model.fps);
-  check_input(n >= model.min_frames && n <= model.max_frames, where, range);
+  char range[160];
+  if (max_frames < 0) {
+    max_frames = int(std::floor(kMaxPromptSeconds * model.fps));
+    std::snprintf(range, sizeof range, "%.2f s is outside what the model can generate (%.2f to %.0f s)",
+                  prompt.seconds, model.min_frames / model.fps, kMaxPromptSeconds);
+  } else {
+    std::snprintf(range, sizeof range, "%.2f s is outside what the model was trained for (%.2f to %.2f s)",
+                  prompt.seconds, model.min_frames / model.fps, model.max_frames / model.fps);
+  }
+  check_input(n >= model.min_frames && n <= max_frames, where, range);
   return n;
+}
+
+}  // namespace
+
+int frames_for(const MotionModel& model, const Prompt& prompt, int index) {
+  return checked_frames(model, prompt, index, model.max_frames);
+}
+
+int stream_frames_for(const MotionModel& model, const Prompt& prompt, int index) {
+  return checked_frames(model, prompt, index, -1);
+}
+
+std::vector<SegmentPlan> stream_plan(const MotionModel& model, const std::vector<Prompt>& prompts) {
+  std::vector<SegmentPlan> plan;
+  for (size_t i = 0; i < prompts.size(); ++i)
+    for (int n : window_lengths(stream_frames_for(model, prompts[i], int(i)), model.max_frames))
+      plan.push_back({torch::Tensor(), n});
+  return plan;
 }
 
 void convert_to_y_up(Skeleton& skeleton, Motion& motion) {
@@ -51,16 +80,25 @@ GeneratedMotion generate_stream(MotionModel& model, const std::vector<Prompt>& p
   GeneratedMotion g;
   g.prompts = prompts;
   g.fps = model.fps;
-  std::vector<std::string> texts;
-  for (size_t i = 0; i < prompts.size(); ++i) {
-    g.n_frames.push_back(frames_for(model, prompts[i], int(i)));
-    texts.push_back(prompts[i].text);
-  }
-  torch::Tensor text_emb = model.text_encoder->encode(texts);  // once per prompt
+  for (size_t i = 0; i < prompts.size(); ++i) g.n_frames.push_back(stream_frames_for(model, prompts[i], int(i)));
+  StreamReading reading = read_prompt_words(model, prompts, options.strict_words);
+  g.read_texts = reading.texts;
+  g.notices = reading.notices;
+  if (options.on_notice)
+    for (const auto& n : g.notices) options.on_notice(n);
+  torch::Tensor text_emb = model.text_encoder->encode(g.read_texts);  // once per prompt
+  // A long prompt is several windows of its text, joined by the sampler like separate prompts.
   std::vector<SegmentPlan> plan;
-  for (size_t i = 0; i < prompts.size(); ++i) plan.push_back({text_emb[int64_t(i)], g.n_frames[i]});
+  std::vector<size_t> first_window;
+  for (size_t i = 0; i < prompts.size(); ++i) {
+    first_window.push_back(plan.size());
+    const auto lengths = window_lengths(g.n_frames[i], model.max_frames);
+    g.windows.push_back(int(lengths.size()));
+    for (int n : lengths) plan.push_back({text_emb[int64_t(i)], n});
+  }
   check_plan(options.sampler, plan, options.sampler_options, model.config.max_frames);
-  g.first_frames = first_frames(plan);
+  const auto window_first_frames = first_frames(plan);
+  for (size_t w : first_window) g.first_frames.push_back(window_first_frames[w]);
 
   const torch::Device device = model.device();
   auto diffusion = GaussianDiffusion::cosine(1000, options.steps, device, options.ddim);
@@ -113,7 +151,11 @@ void write_generation(const std::string& out_dir, const GeneratedMotion& g, cons
     j["segments"].push_back({{"text", g.prompts[i].text},
                              {"seconds", g.prompts[i].seconds},
                              {"first_frame", g.first_frames[i]},
-                             {"n_frames", g.n_frames[i]}});
+                             {"n_frames", g.n_frames[i]},
+                             {"windows", i < g.windows.size() ? g.windows[i] : 1}});
+  for (size_t i = 0; i < g.prompts.size(); ++i)
+    if (i < g.read_texts.size() && g.read_texts[i] != g.prompts[i].text) j["segments"][i]["read_as"] = g.read_texts[i];
+  if (!g.notices.empty()) j["notices"] = g.notices;
   write_file_atomic(out_dir + "/segments.json", j.dump(2) + "\n");
 }
 

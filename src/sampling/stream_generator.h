@@ -17,7 +17,10 @@ namespace pcmdm {
 
 struct GeneratedMotion {
   std::vector<Prompt> prompts;
-  std::vector<int> first_frames, n_frames;
+  std::vector<int> first_frames, n_frames;  // per prompt
+  std::vector<int> windows;                 // per prompt: windows of the trained length it took
+  std::vector<std::string> read_texts;      // per prompt: the words the text encoder got
+  std::vector<std::string> notices;         // how unknown words were read (prompt_words.h)
   double fps = 30;
   Features features;            // unnormalised, [T, D]
   Skeleton skeleton;            // Y-up, in the skeleton's unit
@@ -26,8 +29,14 @@ struct GeneratedMotion {
   int64_t network_calls = 0;
 };
 
-// Frames for a prompt at the model's fps; throws BadInput when outside what the model supports.
+// Frames for a prompt at the model's fps; throws BadInput when outside what the model was trained
+// for (one window: the serve sessions' segments).
 int frames_for(const MotionModel& model, const Prompt& prompt, int index);
+// Frames for a prompt of any length from the model's shortest segment up to kMaxPromptSeconds;
+// longer than the trained length is generated as several windows (segment_windows.h).
+int stream_frames_for(const MotionModel& model, const Prompt& prompt, int index);
+// The sampler's plan for a stream: each prompt's windows, text embedding rows left undefined.
+std::vector<SegmentPlan> stream_plan(const MotionModel& model, const std::vector<Prompt>& prompts);
 
 GeneratedMotion generate_stream(MotionModel& model, const std::vector<Prompt>& prompts,
                                 const GenerationOptions& options);

@@ -116,7 +116,7 @@ std::vector<std::string> session_sampler_names() { return {"inpainting", "autore
 
 GenerateRequest parse_generate_request(const std::string& body, const ServeLimits& limits, uint64_t default_seed) {
   Body b(body, {"prompts", "sampler", "steps", "ddim", "seed", "guidance", "transition_frames", "inpaint_frames",
-                "format"},
+                "format", "strict_words"},
          false);
   GenerateRequest r;
   const json& j = b.value();
@@ -136,6 +136,7 @@ GenerateRequest parse_generate_request(const std::string& body, const ServeLimit
   r.options.sampler_options.transition_frames = int(b.integer("transition_frames", 2, 0, limits.max_transition_frames));
   r.options.sampler_options.inpaint_frames = int(b.integer("inpaint_frames", 2, 1, limits.max_inpaint_frames));
   r.format = b.choice("format", "json", {"json", "bvh"});
+  r.options.strict_words = b.boolean("strict_words", false);
   return r;
 }
 

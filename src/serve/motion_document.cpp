@@ -44,6 +44,7 @@ nlohmann::json motion_json(const GeneratedMotion& g) {
                              {"seconds", g.prompts[i].seconds},
                              {"first_frame", g.first_frames[i]},
                              {"n_frames", g.n_frames[i]}});
+  if (!g.notices.empty()) j["notices"] = g.notices;  // how everyday words were read
   nlohmann::json frames = nlohmann::json::array();
   for (int t = 0; t < T; ++t) {
     nlohmann::json frame = nlohmann::json::array();

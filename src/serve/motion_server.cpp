@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "io/bvh.h"
+#include "sampling/prompt_words.h"
 #include "sampling/sampler.h"
 #include "serve/api_requests.h"
 #include "serve/http_error.h"
@@ -132,11 +133,9 @@ struct MotionServer::Impl {
   void generate(const httplib::Request& req, httplib::Response& res) {
     GenerateRequest r = parse_generate_request(req.body, options.limits, random_seed());
     std::vector<SegmentPlan> plan;
-    for (size_t i = 0; i < r.prompts.size(); ++i) {
+    for (size_t i = 0; i < r.prompts.size(); ++i)
       plan.push_back({torch::Tensor(), frames_for(model, r.prompts[i], int(i))});
-      if (auto* builtin = dynamic_cast<const BuiltinTextEncoderImpl*>(model.text_module.get()))
-        builtin->tokenizer().encode(r.prompts[i].text);  // unknown words: 400 before queueing
-    }
+    read_prompt_words(model, r.prompts, r.options.strict_words);  // unreadable words: 400 before queueing
     check_plan(r.options.sampler, plan, r.options.sampler_options, model.config.max_frames);
     auto ticket = admit();
     ticket->wait_turn();
@@ -165,7 +164,9 @@ struct MotionServer::Impl {
   // POST /api/sessions/{id}/prompts: one more segment, conditioned on the motion so far.
   void append_prompt(const std::string& id, const httplib::Request& req, httplib::Response& res) {
     auto session = sessions.get(id);
-    const Prompt prompt = parse_prompt_request(req.body, options.limits);
+    Prompt prompt = parse_prompt_request(req.body, options.limits);
+    const StreamReading words = read_prompt_words(model, {prompt}, false);  // everyday words, as generate
+    prompt.text = words.texts[0];
     if (!session->try_begin())
       throw HttpError(409, "session " + id + " is still generating its previous segment; wait for it");
     struct EndOnExit {
@@ -198,6 +199,7 @@ struct MotionServer::Impl {
                                          {"first_changed_frame", first_changed}}));
     json j = session->document(first_changed);
     j["appended"] = index;
+    if (!words.notices.empty()) j["notices"] = words.notices;
     j["generation_seconds"] = seconds;
     send_json(res, 200, j);
   }

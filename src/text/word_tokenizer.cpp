@@ -3,19 +3,12 @@
 #include <algorithm>
 #include <set>
 
+#include "text/word_split.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
 
 namespace pcmdm {
 namespace {
-
-enum class CharClass { Letter, Digit, Other };
-
-CharClass classify(unsigned char c) {
-  if ((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c >= 0x80) return CharClass::Letter;
-  if (c >= '0' && c <= '9') return CharClass::Digit;
-  return CharClass::Other;
-}
 
 std::string join(const std::vector<std::string>& items, size_t first, size_t count) {
   std::string out;
@@ -33,20 +26,7 @@ std::string known_words_text(const std::vector<std::string>& words) {
 
 }  // namespace
 
-std::vector<std::string> WordTokenizer::split_words(const std::string& text) {
-  std::vector<std::string> words;
-  std::string word;
-  CharClass current = CharClass::Other;
-  for (unsigned char c : text) {
-    const CharClass k = classify(c);
-    if (k != current && !word.empty()) words.push_back(std::move(word)), word.clear();
-    current = k;
-    if (k == CharClass::Other) continue;
-    word += (c >= 'A' && c <= 'Z') ? char(c - 'A' + 'a') : char(c);
-  }
-  if (!word.empty()) words.push_back(std::move(word));
-  return words;
-}
+std::vector<std::string> WordTokenizer::split_words(const std::string& text) { return split_prompt_words(text); }
 
 WordTokenizer WordTokenizer::build(const std::vector<std::string>& texts, int max_words) {
   std::set<std::string> vocabulary;

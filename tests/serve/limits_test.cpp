@@ -74,7 +74,9 @@ TEST_F(ServeLimitsTest, StepsOutsideTheRangeAre400) {
 }
 
 TEST_F(ServeLimitsTest, PromptsTheModelCannotTakeAre400) {
-  expect_error(s.post("/api/generate", json{{"prompts", one_prompt("walk backwards quickly")}}), 400, "backwards");
+  // strict_words: the closed vocabulary itself (without it, WordNet reads everyday words).
+  expect_error(s.post("/api/generate", json{{"prompts", one_prompt("walk backwards quickly")}, {"strict_words", true}}),
+               400, "backwards");
   expect_error(s.post("/api/generate", json{{"prompts", one_prompt("walk forward", 10)}}), 400,
                "outside what the model was trained for (0.50 to 2.00 s)");
   expect_error(s.post("/api/generate", json{{"prompts", one_prompt("walk forward", 0)}}), 400, "positive");
@@ -99,7 +101,7 @@ TEST_F(ServeLimitsTest, UnknownEndpointsAre404Json) {
 TEST_F(ServeLimitsTest, SessionPromptsAreCheckedBeforeAnyWork) {
   const std::string id = s.new_session();
   const std::string path = "/api/sessions/" + id + "/prompts";
-  expect_error(s.post(path, json{{"text", "moonwalk"}, {"seconds", 1}}), 400, "moonwalk");
+  expect_error(s.post(path, json{{"text", "sneeze"}, {"seconds", 1}}), 400, "sneeze");  // nothing it can do
   expect_error(s.post(path, json{{"text", "jump"}, {"seconds", 3}}), 400, "outside what the model was trained for");
   expect_error(s.post(path, json{{"text", "jump"}, {"seconds", 1}, {"speed", 2}}), 400, "unknown field \"speed\"");
   expect_error(s.post(path, std::string("not json")), 400, "not valid JSON");

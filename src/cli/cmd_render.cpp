@@ -1,40 +1,70 @@
-// pcmdm render: pictures of a generated stream (an OUT_DIR or a joints.npy).
+// pcmdm render: pictures of a motion (an OUT_DIR, a joints.npy or any BVH file), or of two motions
+// side by side.
 #include <cstdio>
 #include <memory>
 
 #include "cli/command.h"
 #include "render/render.h"
+#include "render/side_by_side.h"
+#include "util/error.h"
 
 namespace pcmdm::cli {
 namespace {
 
 struct RenderArgs {
-  std::string input, out;
+  std::vector<std::string> inputs;
+  std::string out, out_dir;
   render::RenderOptions options;
   bool no_mp4 = false;
 };
 
+void print_report(const render::RenderReport& r) {
+  for (const auto& p : r.written) std::printf("wrote %s\n", p.c_str());
+  if (!r.note.empty()) std::fprintf(stderr, "note: %s\n", r.note.c_str());
+}
+
 void run_render(const RenderArgs& a) {
-  render::RenderInput in = render::load_render_input(a.input);
+  check_input(a.inputs.size() == 1 || a.inputs.size() == 2, "render", "give one motion, or two to draw side by side");
   render::RenderOptions opt = a.options;
   opt.write_mp4 = !a.no_mp4;
+  if (a.inputs.size() == 2) {
+    const render::RenderInput left = render::load_render_input(a.inputs[0]);
+    const render::RenderInput right = render::load_render_input(a.inputs[1]);
+    if (!a.out.empty()) {
+      render::render_side_by_side_to_file(a.out, left, right, opt);
+      std::printf("wrote %s\n", a.out.c_str());
+      return;
+    }
+    print_report(render::render_side_by_side_outputs(a.out_dir.empty() ? "." : a.out_dir, "side_by_side", left,
+                                                     right, opt));
+    return;
+  }
+  const std::string& input = a.inputs[0];
+  render::RenderInput in = render::load_render_input(input);
   if (!a.out.empty()) {
     render::render_to_file(a.out, in, opt);
     std::printf("wrote %s\n", a.out.c_str());
     return;
   }
-  render::RenderReport r = render::render_outputs(render::default_output_dir(a.input), in, opt);
-  for (const auto& p : r.written) std::printf("wrote %s\n", p.c_str());
-  if (!r.note.empty()) std::fprintf(stderr, "note: %s\n", r.note.c_str());
+  const std::string dir = a.out_dir.empty() ? render::default_output_dir(input) : a.out_dir;
+  print_report(render::render_outputs(dir, in, opt, render::default_output_name(input)));
 }
 
 void setup(CLI::App& app) {
   auto a = std::make_shared<RenderArgs>();
   auto* sub = app.add_subcommand(
-      "render", "Draw a generated motion: motion.png (overview + frame strip), motion.gif, motion.mp4 (with ffmpeg)");
-  sub->add_option("input", a->input, "An OUT_DIR of 'pcmdm generate' or a joints.npy (T x J x 3, metres, Y-up)")
-      ->required();
+      "render",
+      "Draw a motion: motion.png (overview + frame strip), motion.gif, motion.mp4 (with ffmpeg); "
+      "two motions are drawn side by side");
+  sub->add_option("input", a->inputs,
+                  "An OUT_DIR of 'pcmdm generate', a joints.npy (T x J x 3, metres, Y-up) or a .bvh file; "
+                  "give two to draw them side by side (side_by_side.png, .gif, .mp4)")
+      ->required()
+      ->expected(1, 2);
   sub->add_option("--out", a->out, "Write one file instead; its extension picks the format: .png, .gif or .mp4");
+  sub->add_option("--out-dir", a->out_dir,
+                  "Folder for the pictures (default: the OUT_DIR, the joints.npy's folder, or the current "
+                  "folder for a BVH file and for two motions)");
   sub->add_option("--width", a->options.image_width, "Width of motion.png in pixels")
       ->check(CLI::Range(200, 8000))
       ->capture_default_str();

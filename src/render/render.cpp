@@ -1,8 +1,10 @@
 #include "render/render.h"
 
+#include <cctype>
 #include <filesystem>
 
 #include "io/npy.h"
+#include "render/bvh_input.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
 
@@ -20,7 +22,18 @@ static std::string joints_path(const std::string& path) {
   return joints;
 }
 
+bool is_bvh_path(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".bvh";
+}
+
+std::string default_output_name(const std::string& path) {
+  return is_bvh_path(path) ? fs::path(path).stem().string() : "motion";
+}
+
 std::string default_output_dir(const std::string& path) {
+  if (is_bvh_path(path)) return ".";
   std::error_code ec;
   if (fs::is_directory(path, ec)) return path;
   std::string parent = fs::path(path).parent_path().string();
@@ -28,6 +41,11 @@ std::string default_output_dir(const std::string& path) {
 }
 
 RenderInput load_render_input(const std::string& path) {
+  if (is_bvh_path(path)) {
+    std::error_code ec;
+    check_input(fs::is_regular_file(path, ec), path, "no such BVH file");
+    return render_input_from_bvh(path);
+  }
   const std::string joints = joints_path(path);
   NpyArray a = read_npy(joints);
   RenderInput in = render_input_from_array(a.shape, a.as_float(), joints);

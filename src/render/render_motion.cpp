@@ -58,10 +58,11 @@ void render_to_file(const std::string& path, const RenderInput& in, const Render
   fail_input(path, "unknown output format '" + ext + "' (use .png, .gif or .mp4)");
 }
 
-RenderReport render_outputs(const std::string& out_dir, const RenderInput& in, const RenderOptions& opt) {
+RenderReport render_outputs(const std::string& out_dir, const RenderInput& in, const RenderOptions& opt,
+                            const std::string& base_name) {
   in.validate(out_dir);
   RenderReport report;
-  const std::string base = (std::filesystem::path(out_dir) / "motion").string();
+  const std::string base = (std::filesystem::path(out_dir) / base_name).string();
   write_still_png(base + ".png", in, opt);
   report.written.push_back(base + ".png");
   write_gif(base + ".gif", in, opt);
@@ -71,7 +72,7 @@ RenderReport render_outputs(const std::string& out_dir, const RenderInput& in, c
     write_mp4(base + ".mp4", in, opt);
     report.written.push_back(base + ".mp4");
   } else {
-    report.note = "motion.mp4 not written: it needs the ffmpeg program on PATH (apt-get install ffmpeg)";
+    report.note = base_name + ".mp4 not written: it needs the ffmpeg program on PATH (apt-get install ffmpeg)";
   }
   return report;
 }

@@ -66,7 +66,9 @@ struct RenderReport {
   std::vector<std::string> written;  // paths, in the order written
   std::string note;                  // e.g. why motion.mp4 was not written; "" if nothing to say
 };
-// motion.png, motion.gif and (when ffmpeg is on PATH and opt.write_mp4) motion.mp4 in out_dir.
-RenderReport render_outputs(const std::string& out_dir, const RenderInput& in, const RenderOptions& opt);
+// motion.png, motion.gif and (when ffmpeg is on PATH and opt.write_mp4) motion.mp4 in out_dir
+// (<base>.png, ... for another base name).
+RenderReport render_outputs(const std::string& out_dir, const RenderInput& in, const RenderOptions& opt,
+                            const std::string& base = "motion");
 
 }  // namespace pcmdm::render

@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "io/bvh.h"
+#include "model/model_card.h"
 #include "sampling/prompt_words.h"
 #include "sampling/sampler.h"
 #include "serve/api_requests.h"
@@ -111,6 +112,7 @@ struct MotionServer::Impl {
     if (auto* builtin = dynamic_cast<const BuiltinTextEncoderImpl*>(model.text_module.get()))
       j["vocabulary"] = builtin->tokenizer().words();
     j["provenance"] = model.provenance;
+    j["card"] = model_card(model);  // the viewer's "Words the model knows"
     j["samplers"] = sampler_names();
     j["session_samplers"] = session_sampler_names();
     const ServeLimits& l = options.limits;

@@ -1,6 +1,7 @@
 // The pcmdm viewer: type the next action, the server generates it conditioned on the motion so
 // far (a streaming session), and the player carries on through the new segment.
 import * as api from './api.js';
+import { parseBvh } from './bvh.js';
 import { Motion } from './motion.js';
 import { SkeletonView } from './skeleton_view.js';
 import { Timeline } from './timeline.js';
@@ -117,6 +118,9 @@ async function addPrompt(text, seconds) {
     }
     state.motion.merge(doc);
     view.setPath(state.motion);
+    // How everyday words were read ("'stroll' read as 'walk' (a kind of walk)").
+    $('notice').hidden = !doc.notices;
+    $('notice').textContent = doc.notices ? doc.notices.join(' · ') : '';
     // Carry on playing a second before the new segment, to show the transition.
     const first = doc.segments[doc.segments.length - 1].first_frame;
     state.frame = Math.max(0, first - state.motion.fps);
@@ -154,10 +158,75 @@ function describeModel(m) {
   $('setting-steps').value = m.limits.default_steps;
   $('setting-steps').max = m.limits.max_steps;
   $('vocabulary').hidden = !m.vocabulary;
-  if (m.vocabulary) $('vocabulary-words').textContent = m.vocabulary.join(' · ');
+  if (m.vocabulary) $('vocabulary-words').textContent = `All words: ${m.vocabulary.join(' · ')}`;
+  if (m.card) showModelCard(m.card);
+}
+
+// The model card (`pcmdm info`): what the model can be asked for, then what it is.
+function showModelCard(card) {
+  const text = card.text_encoder || {};
+  const d = card.denoiser || {};
+  const training = card.training || {};
+  const rows = [
+    ['actions', (text.actions || []).join(', ')],
+    ['styles', (text.styles || []).join(', ')],
+    ['other words', text.everyday_words ? `everyday words are ${text.everyday_words}` : ''],
+    ['model', `${card.architecture} · latent ${d.latent_dim} · ${d.num_layers} layers · ${d.num_heads} heads · FF ${d.ff_dim}`],
+    ['segments', `${card.segments.min_seconds.toFixed(1)}–${card.segments.max_seconds.toFixed(1)} s per window at ${card.fps} fps`],
+    ['skeleton', `${card.skeleton.joints} joints, root ${card.skeleton.root}`],
+    ['training', Object.entries(training).map(([k, v]) => `${k} ${v}`).join(', ')],
+    ['licence', card.licence],
+  ];
+  const dl = $('model-card');
+  dl.replaceChildren();
+  for (const [key, value] of rows) {
+    if (!value) continue;
+    const dt = document.createElement('dt');
+    dt.textContent = key;
+    const dd = document.createElement('dd');
+    dd.textContent = value;
+    dl.append(dt, dd);
+  }
+}
+
+// A BVH file dropped onto the page replaces what is shown; Add (or New session) goes back to
+// generating.
+async function showDroppedFile(file) {
+  try {
+    const doc = parseBvh(await file.text(), file.name);
+    if (state.events) state.events.close();
+    state.session = null;
+    state.events = null;
+    $('download-bvh').classList.add('disabled');
+    $('download-bvh').removeAttribute('href');
+    state.motion = new Motion(doc);
+    state.frame = 0;
+    view.setSkeleton(state.motion);
+    view.setPath(state.motion);
+    $('session-info').textContent = `viewing ${file.name} (${doc.n_joints} joints, ${doc.fps} fps, 1 unit = ${doc.metres_per_unit} m)`;
+    showError(null);
+    setPlaying(true);
+    refreshTimeline();
+    drawFrame();
+  } catch (e) {
+    showError(e.message);
+  }
+}
+
+function wireDrop() {
+  const hint = $('drop-hint');
+  window.addEventListener('dragover', (e) => { e.preventDefault(); hint.hidden = false; });
+  window.addEventListener('dragleave', (e) => { if (!e.relatedTarget) hint.hidden = true; });
+  window.addEventListener('drop', (e) => {
+    e.preventDefault();
+    hint.hidden = true;
+    const file = e.dataTransfer && e.dataTransfer.files[0];
+    if (file) showDroppedFile(file);
+  });
 }
 
 function wireControls() {
+  wireDrop();
   $('prompt-form').addEventListener('submit', (e) => {
     e.preventDefault();
     const text = $('prompt-text').value.trim();
@@ -167,7 +236,7 @@ function wireControls() {
   $('play-button').addEventListener('click', () => setPlaying(!state.playing));
   $('new-session').addEventListener('click', () => newSession().catch((e) => showError(e.message)));
   $('download-json').addEventListener('click', () => {
-    if (state.motion) download(`pcmdm-${state.session.id.slice(0, 8)}.json`, JSON.stringify(state.motion.toJSON()),
+    if (state.motion) download(`pcmdm-${state.session ? state.session.id.slice(0, 8) : 'file'}.json`, JSON.stringify(state.motion.toJSON()),
       'application/json');
   });
   window.addEventListener('keydown', (e) => {

@@ -205,7 +205,29 @@ struct BenchArgs {
   std::string device = "cpu";
   std::string model = "models/default";
   std::vector<int> steps;  // empty: 50 and 1000 (--quick: 10)
+  bool long_only = false;  // only the long-segment section of the shipped model
 };
+
+// Long segments: one prompt far longer than the trained segments, as consecutive windows.
+void bench_long_segments(MotionModel& model, bool quick) {
+  const int long_steps = quick ? 10 : 20;
+  std::printf("\nLong segments: one prompt, \"walk:N\", generated as windows of at most %d frames joined by "
+              "compositional sampling (%d steps, CFG 2); peak resident memory of the whole process.\n\n"
+              "| seconds of motion | windows | seconds to generate | real-time factor | peak MiB | network calls |\n"
+              "|---|---|---|---|---|---|\n",
+              model.max_frames, long_steps);
+  for (double seconds : quick ? std::vector<double>{60} : std::vector<double>{60, 600}) {
+    GenerationOptions o;
+    o.steps = long_steps;
+    reset_peak_memory();
+    auto t0 = Clock::now();
+    const GeneratedMotion g = generate_stream(model, {{"walk", seconds}}, o);
+    const double s = seconds_since(t0);
+    std::printf("| %.0f | %d | %.2f | %.1f | %.0f | %lld |\n", seconds, g.windows[0], s, seconds / s,
+                peak_memory_mib(), (long long)g.network_calls);
+    std::fflush(stdout);
+  }
+}
 
 void bench_shipped_model(const std::string& dir, torch::Device device, bool quick) {
   MotionModel model = MotionModel::load(dir, device);
@@ -225,6 +247,7 @@ void bench_shipped_model(const std::string& dir, torch::Device device, bool quic
     std::printf("| %d | %.2f | %.1f | %lld |\n", steps, s, motion_seconds / s, (long long)g.network_calls);
     std::fflush(stdout);
   }
+  bench_long_segments(model, quick);
   // The viewer's default session (serve/api_requests.h SessionSettings): each prompt typed is one append.
   const SessionSettings settings;
   StreamSession session("bench", settings, model);
@@ -248,6 +271,12 @@ void run_bench(const BenchArgs& a) {
       !a.steps.empty() ? a.steps : a.quick ? std::vector<int>{10} : std::vector<int>{50, 1000};
   for (int s : step_counts) check_input(s >= 1 && s <= 1000, "--steps", "step counts must lie in [1, 1000]");
   const std::vector<std::string> prompts = {"walk forward", "wave right hand", "bow"};
+  if (a.long_only) {
+    std::printf("pcmdm bench --long-segments (%s, %s, %s)\n", device.str().c_str(), threads.c_str(), heap_policy_name());
+    MotionModel model = MotionModel::load(a.model, device);
+    bench_long_segments(model, a.quick);
+    return;
+  }
 
   std::printf("pcmdm bench (%s, %s, %s%s)\n\n", device.str().c_str(), threads.c_str(), heap_policy_name(),
               a.quick ? ", --quick" : "");
@@ -332,6 +361,8 @@ void setup(CLI::App& app) {
       ->delimiter(',');
   sub->add_option("--model", a->model, "Trained model for section 5 (the demo and a serve session); \"\" skips it")
       ->capture_default_str();
+  sub->add_flag("--long-segments", a->long_only,
+                "Only the long-segment section: one 60 s and one 600 s walk on --model (--quick: 60 s)");
   sub->callback([a] { run_bench(*a); });
 }
 

@@ -32,6 +32,9 @@ TEST(Bench, QuickRunPrintsEverySectionWithTheCallCountsOfEachSampler) {
   if (has_model) {
     EXPECT_NE(printed.find("`pcmdm serve` session"), std::string::npos) << printed;
     EXPECT_NE(printed.find("| 3 | bow | 2 | "), std::string::npos) << printed;
+    // One 60 s prompt: 20 windows of the shipped model's 90 frames.
+    EXPECT_TRUE(std::regex_search(printed, std::regex(R"(\| 60 \| 20 \| [0-9.]+ \| [0-9.]+ \| [0-9]+ \| [0-9]+ \|)")))
+        << printed;
   }
 }
 

@@ -3,7 +3,9 @@
 # builds pcmdm and bench/load_test.cpp into BUILD (default build-rel), starts the server on a free
 # port with the shipped model, runs the load, and stops the server. Exit 0 when every answer was
 # the correct one, the server survived, and generations after the load equal those before it.
-# Usage: scripts/load-test.sh [CLIENTS] [REQUESTS_PER_CLIENT] [ROUNDS]   (default 24 40 3)
+# Every exchange must be answered within TIMEOUT seconds (default 5, the client's budget); the
+# report gives p50/p99/max latency per request kind and the share of 503s.
+# Usage: [BUILD=DIR] [TIMEOUT=5] scripts/load-test.sh [CLIENTS] [REQUESTS_PER_CLIENT] [ROUNDS]   (default 24 40 3)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${BUILD:-build-rel}
@@ -27,6 +29,6 @@ done
 echo "load-test.sh: pcmdm serve (pid $server) on port $port, model $model"
 rc=0
 "$build/pcmdm_load_test" --port "$port" --pid "$server" --clients "$clients" --requests "$requests" \
-  --rounds "$rounds" || rc=$?
+  --rounds "$rounds" --timeout "${TIMEOUT:-5}" || rc=$?
 kill -0 "$server" 2>/dev/null || { echo "load-test.sh: the server died" >&2; cat "$log" >&2; exit 1; }
 exit $rc

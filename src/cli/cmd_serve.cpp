@@ -29,6 +29,7 @@ void run_serve(ServeArgs a) {
   check_input(l.default_steps >= l.min_steps && l.default_steps <= l.max_steps, "--steps",
               "must be between 1 and --max-steps");
   check_input(a.idle_minutes > 0, "--session-idle-minutes", "must be positive");
+  check_input(l.max_queue_wait_seconds > 0, "--queue-wait", "must be positive");
   l.session_idle_seconds = a.idle_minutes * 60;
   signal(SIGPIPE, SIG_IGN);
   install_interrupt_handler();  // first: a Ctrl-C while the model loads still stops cleanly
@@ -72,6 +73,9 @@ void setup(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--jobs", l.max_running_jobs, "Generations running at once")->capture_default_str();
   sub->add_option("--queue", l.max_queued_jobs, "Generations waiting for a turn before requests get 503")
+      ->capture_default_str();
+  sub->add_option("--queue-wait", l.max_queue_wait_seconds,
+                  "Seconds a queued generation waits for its turn before it is answered 503")
       ->capture_default_str();
   sub->add_flag("--quiet", a->quiet, "No request log");
   sub->callback([a] { run_serve(*a); });

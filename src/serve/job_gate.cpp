@@ -20,6 +20,14 @@ void JobGate::Ticket::wait_turn() {
   running_ = true;
 }
 
+bool JobGate::Ticket::wait_turn_for(std::chrono::milliseconds limit) {
+  std::unique_lock<std::mutex> lock(gate_.mutex_);
+  if (!gate_.turn_.wait_for(lock, limit, [&] { return gate_.running_ < gate_.max_running_; })) return false;
+  ++gate_.running_;
+  running_ = true;
+  return true;
+}
+
 JobGate::Ticket::~Ticket() {
   {
     std::lock_guard<std::mutex> lock(gate_.mutex_);

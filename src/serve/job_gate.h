@@ -2,6 +2,7 @@
 // Bounded concurrency for generation jobs: at most `running` at once, at most `queued` more
 // waiting for a turn; anything beyond is refused at once (the server answers 503), so a burst of
 // requests can neither pile up threads nor starve the cores the running job needs.
+#include <chrono>
 #include <condition_variable>
 #include <memory>
 #include <mutex>
@@ -21,6 +22,8 @@ class JobGate {
     Ticket& operator=(const Ticket&) = delete;
     // Blocks until this job may run.
     void wait_turn();
+    // Waits at most `limit` for the turn; false (and no turn) when it did not come.
+    bool wait_turn_for(std::chrono::milliseconds limit);
 
    private:
     JobGate& gate_;

@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <random>
 #include <thread>
@@ -15,6 +16,7 @@
 #include "sampling/sampler.h"
 #include "serve/api_requests.h"
 #include "serve/http_error.h"
+#include "serve/http_front_door.h"
 #include "serve/job_gate.h"
 #include "serve/motion_document.h"
 #include "serve/stream_session.h"
@@ -51,6 +53,38 @@ void send_attachment(httplib::Response& res, const std::string& text, const std:
   res.set_content(text, "application/octet-stream");
 }
 
+// cpp-httplib parses, routes and answers each request; the connections themselves belong to
+// HttpFrontDoor, which hands a worker only requests that arrived in full.
+class HttpCore : public httplib::Server {
+ public:
+  ~HttpCore() override { close_listener(); }
+  bool answer(httplib::Stream& stream, bool close_connection, bool& connection_closed) {
+    return process_request(stream, close_connection, connection_closed, nullptr);
+  }
+  int listener() const { return svr_sock_; }
+  // Also ends the answers streamed in chunks (event streams), which stop once this is invalid.
+  void close_listener() {
+    const socket_t sock = svr_sock_.exchange(INVALID_SOCKET);
+    if (sock == INVALID_SOCKET) return;
+    ::shutdown(sock, SHUT_RDWR);
+    ::close(sock);
+  }
+};
+
+FrontDoorOptions front_door_options(const ServeLimits& l) {
+  FrontDoorOptions o;
+  o.framing.max_body_bytes = l.max_body_bytes;
+  // Event streams and generations waiting for their turn hold a worker each; 8 more answer the rest.
+  o.workers = l.http_workers > 0 ? l.http_workers
+                                 : 8 + l.max_event_streams + l.max_queued_jobs + l.max_running_jobs;
+  o.max_waiting = l.max_waiting_requests;
+  o.max_connections = l.max_connections;
+  o.request_seconds = l.request_timeout_seconds;
+  o.idle_seconds = l.idle_connection_seconds;
+  o.retry_after_seconds = l.retry_after_seconds;
+  return o;
+}
+
 const char* kNoViewerPage =
     "<!doctype html><meta charset=utf-8><title>pcmdm serve</title>"
     "<p>The viewer's files were not found next to the binary. Build them with <code>web/build.sh</code> "
@@ -62,7 +96,8 @@ const char* kNoViewerPage =
 struct MotionServer::Impl {
   MotionModel& model;
   ServeOptions options;
-  httplib::Server http;
+  HttpCore http;
+  HttpFrontDoor front;
   SessionStore sessions;
   JobGate gate;
   std::atomic<int> event_streams{0};
@@ -72,6 +107,8 @@ struct MotionServer::Impl {
   Impl(MotionModel& m, ServeOptions o)
       : model(m),
         options(std::move(o)),
+        front(front_door_options(options.limits),
+              [this](httplib::Stream& s, bool close, bool& closed) { return http.answer(s, close, closed); }),
         sessions(options.limits),
         gate(options.limits.max_running_jobs, options.limits.max_queued_jobs) {}
 
@@ -82,6 +119,7 @@ struct MotionServer::Impl {
       handler();
     } catch (const HttpError& e) {
       send_error(res, e.status(), e.what());
+      if (e.status() == 503) res.set_header("Retry-After", std::to_string(options.limits.retry_after_seconds));
     } catch (const Error& e) {
       send_error(res, e.kind() == ErrorKind::BadInput ? 400 : 500, e.what());
     } catch (const std::exception& e) {
@@ -95,6 +133,18 @@ struct MotionServer::Impl {
       throw HttpError(503, "the server is busy: " + std::to_string(gate.running()) + " generation(s) running and " +
                                std::to_string(gate.waiting()) + " waiting; try again shortly");
     return ticket;
+  }
+
+  // The admitted job's turn, or 503 when it does not come within --queue-wait: a slow queue says
+  // so instead of keeping the client waiting beyond its patience.
+  void wait_turn(JobGate::Ticket& ticket) {
+    const auto limit = std::chrono::milliseconds(int64_t(options.limits.max_queue_wait_seconds * 1000));
+    if (!ticket.wait_turn_for(limit)) {
+      char seconds[32];
+      std::snprintf(seconds, sizeof seconds, "%g", options.limits.max_queue_wait_seconds);
+      throw HttpError(503, std::string("the server is busy: no turn for this generation within ") + seconds +
+                               " s; try again shortly");
+    }
   }
 
   json model_info() const {
@@ -140,7 +190,7 @@ struct MotionServer::Impl {
     read_prompt_words(model, r.prompts, r.options.strict_words);  // unreadable words: 400 before queueing
     check_plan(r.options.sampler, plan, r.options.sampler_options, model.config.max_frames);
     auto ticket = admit();
-    ticket->wait_turn();
+    wait_turn(*ticket);
     const auto t0 = Clock::now();
     GeneratedMotion g = generate_stream(model, r.prompts, r.options);
     const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -181,7 +231,12 @@ struct MotionServer::Impl {
     EventLog& events = session->events();
     const int ahead = gate.running() + gate.waiting() - 1;  // jobs before this one
     events.publish("queued", dump_json({{"segment", index}, {"jobs_ahead", ahead}}));
-    ticket->wait_turn();
+    try {
+      wait_turn(*ticket);
+    } catch (const HttpError& e) {
+      events.publish("error", dump_json({{"segment", index}, {"error", e.what()}}));
+      throw;
+    }
     const auto t0 = Clock::now();
     int first_changed = 0;
     try {
@@ -246,8 +301,13 @@ struct MotionServer::Impl {
   void routes() {
     const std::string session = R"(/api/sessions/([0-9a-f]{1,64}))";
     http.Get("/api/health", [this](const httplib::Request&, httplib::Response& res) {
+      const FrontDoorStats f = front.stats();
       send_json(res, 200, {{"status", "ok"}, {"running", gate.running()}, {"waiting", gate.waiting()},
-                           {"sessions", sessions.size()}});
+                           {"sessions", sessions.size()},
+                           {"http", {{"connections", f.connections}, {"workers", f.workers}, {"busy", f.busy},
+                                     {"waiting", f.waiting}, {"answered", f.answered},
+                                     {"refused_busy", f.refused_busy}, {"refused_malformed", f.refused_malformed},
+                                     {"timed_out", f.timed_out}}}});
     });
     http.Get("/api/model", [this](const httplib::Request&, httplib::Response& res) {
       guarded(res, [&] { send_json(res, 200, model_info()); });
@@ -323,16 +383,16 @@ struct MotionServer::Impl {
       });
     }
     http.set_payload_max_length(options.limits.max_body_bytes);
+    // What the Keep-Alive header announces: the front door's limits.
+    const FrontDoorOptions door = front_door_options(options.limits);
+    http.set_keep_alive_max_count(size_t(door.max_requests_per_connection));
+    http.set_keep_alive_timeout(std::max<time_t>(1, time_t(door.idle_seconds)));
     // SO_REUSEADDR only: httplib's default adds SO_REUSEPORT, which lets a second server bind a
     // port already in use (and silently share its connections) instead of failing.
     http.set_socket_options([](socket_t sock) {
       int yes = 1;
       setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, reinterpret_cast<const void*>(&yes), sizeof yes);
     });
-    // Threads: event streams hold one each; the rest serve requests (generation is gated anyway).
-    const size_t threads = size_t(8 + options.limits.max_event_streams + options.limits.max_queued_jobs +
-                                  options.limits.max_running_jobs);
-    http.new_task_queue = [threads] { return new httplib::ThreadPool(threads); };
   }
 };
 
@@ -357,23 +417,26 @@ int MotionServer::bind() {
   return impl_->port;
 }
 
-void MotionServer::listen() { impl_->http.listen_after_bind(); }
+void MotionServer::listen() {
+  check_input(impl_->http.listener() != INVALID_SOCKET, "serve", "bind() before listen()");
+  impl_->front.run(impl_->http.listener(), [this] { impl_->http.close_listener(); });
+}
 
 void MotionServer::start() {
   bind();
   impl_->thread = std::thread([this] { listen(); });
-  for (int waited = 0; !impl_->http.is_running(); ++waited) {
+  for (int waited = 0; !impl_->front.running(); ++waited) {
     if (waited > 10000) fail_internal("the HTTP server did not start listening within 10 s");
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
 }
 
-bool MotionServer::running() const { return impl_->http.is_running(); }
+bool MotionServer::running() const { return impl_->front.running(); }
 
 void MotionServer::stop() {
   if (!impl_) return;
   impl_->sessions.close_all();
-  impl_->http.stop();
+  impl_->front.stop();
   if (impl_->thread.joinable()) impl_->thread.join();
 }
 

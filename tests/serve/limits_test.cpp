@@ -175,12 +175,38 @@ TEST(ServeLimitsOwnServer, GenerationsBeyondTheQueueAre503) {
   Reply slow;
   std::thread worker([&] { slow = s.post("/api/generate", slow_request()); });
   wait_until_running(s);
-  expect_error(s.post("/api/generate", json{{"prompts", one_prompt()}}), 503, "the server is busy");
+  const Reply busy = s.post("/api/generate", json{{"prompts", one_prompt()}});
+  expect_error(busy, 503, "the server is busy");
+  EXPECT_EQ(busy.header("Retry-After"), "1");  // a full server says when to come back
   const std::string id = s.new_session();
-  expect_error(s.post("/api/sessions/" + id + "/prompts", json{{"text", "jump"}, {"seconds", 1}}), 503, "busy");
+  const Reply busy_append = s.post("/api/sessions/" + id + "/prompts", json{{"text", "jump"}, {"seconds", 1}});
+  expect_error(busy_append, 503, "busy");
+  EXPECT_EQ(busy_append.header("Retry-After"), "1");
   worker.join();
   EXPECT_EQ(slow.status, 200);
   EXPECT_EQ(s.post("/api/generate", json{{"prompts", one_prompt()}}).status, 200);  // free again
+}
+
+TEST(ServeLimitsOwnServer, AQueuedGenerationThatGetsNoTurnInTimeIs503) {
+  // Admitted to the queue behind a long generation, it gives up after --queue-wait instead of
+  // keeping its client waiting for as long as the one ahead takes.
+  ServeLimits l = test_limits();
+  l.max_running_jobs = 1;
+  l.max_queued_jobs = 1;
+  l.max_queue_wait_seconds = 0.05;
+  LiveServer s(l);
+  Reply slow;
+  std::thread worker([&] { slow = s.post("/api/generate", slow_request()); });
+  wait_until_running(s);
+  const Reply queued = s.post("/api/generate", json{{"prompts", one_prompt()}});
+  expect_error(queued, 503, "no turn for this generation within 0.05 s");
+  EXPECT_EQ(queued.header("Retry-After"), "1");
+  const std::string id = s.new_session();
+  const Reply append = s.post("/api/sessions/" + id + "/prompts", json{{"text", "jump"}, {"seconds", 1}});
+  expect_error(append, 503, "no turn");
+  worker.join();
+  EXPECT_EQ(slow.status, 200);
+  EXPECT_EQ(s.get("/api/sessions/" + id).json["n_frames"], 0);  // nothing was appended
 }
 
 TEST(ServeLimitsOwnServer, OneAppendAtATimePerSession) {

@@ -163,3 +163,10 @@ add_executable(pcmdm_profile_forward ${CMAKE_SOURCE_DIR}/bench/profile_forward.c
 target_link_libraries(pcmdm_profile_forward PRIVATE pcmdm_model pcmdm_train)
 pcmdm_use_torch_pch(pcmdm_profile_forward)
 set_target_properties(pcmdm_profile_forward PROPERTIES EXCLUDE_FROM_ALL ON)
+
+# Where a frame-to-frame flicker enters: the sampling trace and the denoiser's temporal frequency
+# response (docs/QUALITY.md).
+add_executable(pcmdm_flicker_probe ${CMAKE_SOURCE_DIR}/bench/flicker_probe.cpp)
+target_link_libraries(pcmdm_flicker_probe PRIVATE pcmdm_model pcmdm_sampling pcmdm_data pcmdm_train)
+pcmdm_use_torch_pch(pcmdm_flicker_probe)
+set_target_properties(pcmdm_flicker_probe PROPERTIES EXCLUDE_FROM_ALL ON)

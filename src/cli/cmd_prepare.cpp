@@ -17,7 +17,8 @@ namespace pcmdm::cli {
 namespace {
 
 struct PrepareArgs {
-  std::string dataset, root, out;
+  std::string dataset, out;
+  std::vector<std::string> roots;
   PrepareOptions options;
   bool quiet = false;
 };
@@ -30,14 +31,20 @@ void run_prepare(PrepareArgs& a) {
   if (!parent.empty()) make_directories(parent);
   install_interrupt_handler();
   const auto t0 = std::chrono::steady_clock::now();
-  std::unique_ptr<Progress> progress;
-  a.options.progress = [&](int64_t done, int64_t total) {
-    if (interrupted()) fail_input("prepare", "interrupted; nothing was written");
-    if (!progress) progress = std::make_unique<Progress>("prepare " + a.dataset, total, !a.quiet);
-    progress->update(done);
-  };
-  const Dataset ds = prepare_dataset(a.dataset, a.root, a.options);
-  if (progress) progress->finish();
+  std::vector<Dataset> parts;
+  for (size_t k = 0; k < a.roots.size(); ++k) {
+    std::unique_ptr<Progress> progress;
+    const std::string label = "prepare " + a.dataset +
+        (a.roots.size() > 1 ? " (root " + std::to_string(k + 1) + "/" + std::to_string(a.roots.size()) + ")" : "");
+    a.options.progress = [&](int64_t done, int64_t total) {
+      if (interrupted()) fail_input("prepare", "interrupted; nothing was written");
+      if (!progress) progress = std::make_unique<Progress>(label, total, !a.quiet);
+      progress->update(done);
+    };
+    parts.push_back(prepare_dataset(a.dataset, a.roots[k], a.options));
+    if (progress) progress->finish();
+  }
+  const Dataset ds = merge_datasets(std::move(parts), a.roots);
   save_dataset(a.out, ds);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (a.quiet) return;
@@ -55,10 +62,12 @@ void setup(CLI::App& app) {
   sub->add_option("--dataset", a->dataset, "bandai | babel | bvh")
       ->required()
       ->check(CLI::IsMember({"bandai", "babel", "bvh"}));
-  sub->add_option("--root", a->root,
-                  "bandai: the folder holding ds1/ and ds2/; babel: the folder with train.json, val.json and "
-                  "the AMASS files; bvh: a folder of .bvh files")
-      ->required();
+  sub->add_option("--root", a->roots,
+                  "bandai: the folder holding ds1/ and ds2/ (or one part with cfg/ and data/); babel: the folder "
+                  "with train.json, val.json and the AMASS files; bvh: a folder of .bvh files. Repeat it to join "
+                  "several roots into one data set (each keeps its own split)")
+      ->required()
+      ->take_all();
   sub->add_option("--labels", a->options.labels,
                   "bvh: a TSV of \"<file stem>\\t<text>\" lines (default: <stem>.txt beside each file)");
   sub->add_option("--max-len", a->options.max_len, "Longest segment, in frames")->capture_default_str();

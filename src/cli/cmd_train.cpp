@@ -23,9 +23,9 @@ namespace {
 
 struct TrainArgs {
   std::string data, out, config_file, arch, history, samples, device = "cpu", threads = "blas";
-  int64_t steps = 0, save_every = 0;
+  int64_t steps = 0, save_every = 0, val_every = 0;
   int batch = 0;
-  double lr = 0, weight_decay = 0, grad_clip = 0, text_drop = 0;
+  double lr = 0, weight_decay = 0, grad_clip = 0, text_drop = 0, ema = 0;
   uint64_t seed = 0;
   bool resume = false, quiet = false;
   // Data-parallel training; the flags win over RANK, WORLD_SIZE, MASTER_ADDR, MASTER_PORT.
@@ -56,6 +56,8 @@ RunConfig apply_flags(RunConfig c, const TrainArgs& a) {
   if (a.given("--samples")) t.samples = parse_samples(a.samples, "--samples");
   if (a.given("--save-every")) t.save_every = a.save_every;
   if (a.given("--seed")) t.seed = a.seed;
+  if (a.given("--ema")) t.ema_decay = a.ema;
+  if (a.given("--val-every")) t.val_every = a.val_every;
   t.validate("pcmdm train");
   return c;
 }
@@ -148,7 +150,13 @@ std::string describe(const RunConfig& c) {
       s, sizeof s, "%s: latent %d, %d layers, %d heads, FF %d, h = %d; batch %d, lr %g, history %s, %s",
       d.past_frames > 0 ? "PCMDM" : "MDM", d.latent_dim, d.num_layers, d.num_heads, d.ff_dim, d.past_frames,
       c.train.batch_size, c.train.lr, history_name(c.train.history), samples_name(c.train.samples));
-  return s;
+  std::string out = s;
+  const TrainOptions& t = c.train;
+  char extra[256];
+  std::snprintf(extra, sizeof extra, "; ema %g, warm-up %lld, %s lr, geometric %g/%g/%g, min-SNR %g, history swap/drop %g/%g",
+                t.ema_decay, static_cast<long long>(t.warmup_steps), t.lr_schedule.c_str(), t.lambda_pos, t.lambda_vel,
+                t.lambda_fc, t.min_snr_gamma, t.history_swap_prob, t.history_drop_prob);
+  return out + extra;
 }
 
 void run_train(const TrainArgs& a) {
@@ -233,6 +241,10 @@ void setup(CLI::App& app) {
   o["--save-every"] =
       sub->add_option("--save-every", a->save_every, "Checkpoint every N steps (default 1000)");
   o["--seed"] = sub->add_option("--seed", a->seed, "Random seed (default 0)");
+  o["--ema"] = sub->add_option("--ema", a->ema,
+                               "Decay of the weights' moving average, saved as the model (e.g. 0.999; default 0 = off)");
+  o["--val-every"] = sub->add_option("--val-every", a->val_every,
+                                     "Validation measures every N steps into val.csv / val.png (default 0 = off)");
   sub->add_option("--device", a->device, "cpu or cuda")->capture_default_str();
   sub->add_option("--threads", a->threads,
                   "CPU cores: blas (OpenBLAS threads, torch 1), torch (torch threads, OpenBLAS 1) or stock")

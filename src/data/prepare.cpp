@@ -1,5 +1,7 @@
 #include "data/prepare.h"
 
+#include <set>
+
 #include "data/windows.h"
 #include "util/error.h"
 
@@ -14,6 +16,35 @@ Dataset prepare_dataset(const std::string& kind, const std::string& root, const 
   if (kind == "babel") return prepare_babel(root, options);
   if (kind == "bvh") return prepare_bvh_folder(root, options);
   fail_input("--dataset", "unknown dataset '" + kind + "' (expected bandai, babel or bvh)");
+}
+
+Dataset merge_datasets(std::vector<Dataset> parts, const std::vector<std::string>& roots) {
+  if (parts.empty() || parts.size() != roots.size()) fail_internal("merge_datasets: one root per part");
+  if (parts.size() == 1) return std::move(parts.front());
+  Dataset out = std::move(parts.front());
+  std::set<std::string> names;
+  for (const Source& s : out.sources) names.insert(s.name);
+  for (size_t k = 1; k < parts.size(); ++k) {
+    Dataset& p = parts[k];
+    const std::string& where = roots[k];
+    check_input(p.name == out.name, where, "is a " + p.name + " data set, the first root a " + out.name + " one");
+    check_input(p.skeleton.names == out.skeleton.names && p.skeleton.parents == out.skeleton.parents, where,
+                "its skeleton differs from the first root's (" + roots[0] + ")");
+    check_input(p.fps == out.fps && p.min_len == out.min_len && p.max_len == out.max_len && p.dim == out.dim,
+                where, "frame rate or segment lengths differ from the first root's");
+    for (const Source& s : p.sources)
+      check_input(names.insert(s.name).second, where,
+                  "source '" + s.name + "' is also in an earlier root (the same take twice?)");
+    auto append = [](auto& to, auto& from) {
+      to.insert(to.end(), std::make_move_iterator(from.begin()), std::make_move_iterator(from.end()));
+    };
+    append(out.sources, p.sources);
+    append(out.clips, p.clips);
+    append(out.pairs, p.pairs);
+    append(out.warnings, p.warnings);
+  }
+  compute_normalisation(out);
+  return out;
 }
 
 void add_single_action_source(Dataset& ds, const Motion& motion, const std::string& name, Split split,

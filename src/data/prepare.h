@@ -30,6 +30,13 @@ Dataset prepare_bvh_folder(const std::string& root, const PrepareOptions& option
 // `kind` is "bandai", "babel" or "bvh".
 Dataset prepare_dataset(const std::string& kind, const std::string& root, const PrepareOptions& options);
 
+// One data set from several roots of the same kind (`pcmdm prepare --root A --root B`), each
+// prepared on its own and then joined. Each root keeps the split it has alone, so adding a root
+// never moves an existing clip between train, val and test. The roots must share the skeleton,
+// frame rate and segment lengths; a source name found in two roots (the same take twice) is refused.
+// The normalisation is recomputed over the joined train split.
+Dataset merge_datasets(std::vector<Dataset> parts, const std::vector<std::string>& roots);
+
 // Shared by the single-action datasets (Bandai, BVH folders): the source's clip windows and its
 // adjacent-window pairs, all with the source's texts, added to `dataset` (skeleton and options
 // already set; `motion` already at dataset.fps).

@@ -219,4 +219,60 @@ TransitionJerk transition_jerk(const std::vector<std::vector<double>>& curves, d
   return r;
 }
 
+SegmentJerk segment_jerk(const JointTrack& track, int first, int count) {
+  SegmentJerk r;
+  if (count < 4) return r;
+  double sum = 0;
+  for (double v : jerk_curve(track, first, count)) {
+    sum += v, r.peak = std::max(r.peak, v);
+    ++r.values;
+  }
+  r.mean = sum / r.values;
+  return r;
+}
+
+std::vector<int> foot_joints(const std::vector<std::string>& joint_names) {
+  std::vector<int> feet;
+  for (size_t j = 0; j < joint_names.size(); ++j) {
+    std::string n = joint_names[j];
+    std::transform(n.begin(), n.end(), n.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    if (n.find("foot") != std::string::npos || n.find("toe") != std::string::npos ||
+        n.find("ankle") != std::string::npos)
+      feet.push_back(int(j));
+  }
+  return feet;
+}
+
+FootSkating foot_skating(const JointTrack& track, const std::vector<int>& feet, double fps, int first, int count,
+                         double contact_height, double max_speed) {
+  if (first < 0 || count < 0 || first + count > track.n_frames) fail_internal("foot_skating: frames outside the track");
+  FootSkating r;
+  if (feet.empty() || count < 2) return r;
+  std::vector<double> heights;
+  for (int t = 0; t < track.n_frames; ++t)
+    for (int j : feet) heights.push_back(track.at(t, j)[1]);
+  const size_t k = size_t(0.02 * double(heights.size() - 1));
+  std::nth_element(heights.begin(), heights.begin() + long(k), heights.end());
+  const double floor = heights[k];
+  for (int t = first; t + 1 < first + count; ++t)
+    for (int j : feet) {
+      const double *a = track.at(t, j), *b = track.at(t + 1, j);
+      if (b[1] - floor > contact_height) continue;
+      ++r.contact;
+      if (std::hypot(b[0] - a[0], b[2] - a[2]) * fps > max_speed) ++r.skating;
+    }
+  return r;
+}
+
+double mean_root_speed(const JointTrack& track, double fps, int first, int count) {
+  if (first < 0 || count < 0 || first + count > track.n_frames) fail_internal("mean_root_speed: frames outside the track");
+  if (count < 2) return 0.0;
+  double sum = 0;
+  for (int t = first; t + 1 < first + count; ++t) {
+    const double *a = track.at(t, 0), *b = track.at(t + 1, 0);
+    sum += std::hypot(b[0] - a[0], b[2] - a[2]);
+  }
+  return sum * fps / double(count - 1);
+}
+
 }  // namespace pcmdm

@@ -85,6 +85,35 @@ struct TransitionJerk {
 };
 TransitionJerk transition_jerk(const std::vector<std::vector<double>>& curves, double gt_mean_jerk);
 
+// ---- Plausibility inside segments (docs/EVALUATION.md, "Plausibility") ----
+
+// Jerk inside one segment [first, first + count): mean and peak of jerk_curve over the windows
+// that lie wholly inside it (count - 3 values; none for count < 4).
+struct SegmentJerk {
+  double mean = 0, peak = 0;
+  int values = 0;
+};
+SegmentJerk segment_jerk(const JointTrack& track, int first, int count);
+
+// The foot joints of a skeleton, found by name (foot, toe, ankle; any case): Bandai's
+// Foot_L/Toes_L/Foot_R/Toes_R, SMPL's L_Ankle/L_Foot/..., CMU's LeftFoot/LeftToeBase/...
+std::vector<int> foot_joints(const std::vector<std::string>& joint_names);
+
+// Foot skating (GMD / OmniControl): a foot joint counts as in contact at frame t+1 when it is
+// within `contact_height` (m) of the floor, and as skating when it then moves faster than
+// `max_speed` (m/s) on the ground plane between frames t and t+1. The floor is the 2nd percentile of
+// the track's foot-joint heights (so a clip that floats or sinks is judged against its own floor).
+// Returns the counts so that ratios can be pooled over clips: ratio = skating / contact.
+struct FootSkating {
+  int64_t skating = 0, contact = 0;
+  double ratio() const { return contact ? double(skating) / double(contact) : 0.0; }
+};
+FootSkating foot_skating(const JointTrack& track, const std::vector<int>& feet, double fps, int first, int count,
+                         double contact_height = 0.05, double max_speed = 0.5);
+
+// Mean horizontal (x, z) speed of the root (joint 0) over frames [first, first + count), m/s.
+double mean_root_speed(const JointTrack& track, double fps, int first, int count);
+
 // The window of `window` frames around a boundary: [boundary - window/2, boundary + window - window/2).
 inline int jerk_window_start(int boundary, int window) { return boundary - window / 2; }
 

@@ -29,7 +29,19 @@ struct Collected {
   std::vector<double> td, td_aligned;
   std::vector<std::vector<double>> jerk_curves;
   std::vector<std::string> own_texts;  // when set: what the motions are scored against instead
+  // Plausibility inside segments: per segment, and the root speed per action.
+  std::vector<double> segment_jerk, segment_jerk_peak;
+  FootSkating skating;
+  std::map<std::string, std::vector<double>> speed_by_action;
 };
+
+// The action of a prompt, for the per-action root speed: its text up to the first comma
+// ("walk, elderly" -> "walk"; Bandai's canonical texts put the style after a comma).
+std::string action_of(const std::string& text) {
+  std::string a = text.substr(0, text.find(','));
+  while (!a.empty() && a.back() == ' ') a.pop_back();
+  return a;
+}
 
 uint64_t mix(uint64_t a, uint64_t b) {  // splitmix64 of a combination: stable stream seeds
   uint64_t z = a * 0x9E3779B97F4A7C15ull + b + 0x632BE59BD9B4E019ull;
@@ -85,6 +97,7 @@ class Evaluation {
     std::vector<JointTrack> real_tracks;
     for (const Sample* s : clips_.empty() ? pairs_ : clips_) real_tracks.push_back(track_of(*s).joints);
     gt_mean_jerk_ = mean_jerk(real_tracks);
+    feet_ = foot_joints(data.skeleton.names);
   }
 
   EvalReport run() {
@@ -182,7 +195,7 @@ class Evaluation {
           g.sampler_options.on_step = nullptr;
           g.seed = mix(o_.seed, mix(rep, i));  // the same noise seed for every method
           const GeneratedMotion gm = generate_stream(*methods_[m].model, items[i].prompts, g);
-          collect(c, gm.features.values, gm.first_frames, gm.n_frames, mixed);
+          collect(c, gm.features.values, gm.first_frames, gm.n_frames, mixed, items[i].prompts);
           if (o_.on_progress) o_.on_progress(++done_, total, kind + " " + methods_[m].name);
         }
         add(values[m + 1], score(c, text_emb, texts, mixed, rep));
@@ -210,13 +223,15 @@ class Evaluation {
     for (const auto& it : items) {
       if (!mixed) {
         const std::vector<int> n = {it.real->segments[0].n_frames, it.real->segments[1].n_frames};
-        collect(c, as_double(it.real->features), {0, n[0]}, n, false);
+        collect(c, as_double(it.real->features), {0, n[0]}, n, false, it.prompts);
         continue;
       }
       // No real "text_1, text_2" motion exists: the clips against their own texts, each as a segment.
       c.motions.push_back(it.real->features);
       c.own_texts.push_back(it.prompts[0].text);
       c.segments.push_back(it.real->features), c.segments.push_back(it.real2->features);
+      add_plausibility(c, track_of(*it.real).joints, {0}, {it.real->n_frames()}, {it.prompts[0]});
+      add_plausibility(c, track_of(*it.real2).joints, {0}, {it.real2->n_frames()}, {it.prompts[1]});
     }
     if (mixed && !pairs_.empty()) {  // transitions: the real frame-to-frame step inside clips
       std::mt19937_64 rng(mix(o_.seed, 2000 + rep));
@@ -230,13 +245,29 @@ class Evaluation {
   }
 
   void collect(Collected& c, const std::vector<double>& features, const std::vector<int>& first_frames,
-               const std::vector<int>& n_frames, bool mixed) {
+               const std::vector<int>& n_frames, bool mixed, const std::vector<Prompt>& prompts) {
     c.motions.emplace_back(features.begin(), features.end());
     if (mixed)
       for (size_t i = 0; i < first_frames.size(); ++i)
         c.segments.push_back(recanonicalised_segment(data_.skeleton, data_.fps, data_.feature_options, features,
                                                      data_.dim, first_frames[i], n_frames[i]));
-    add_transitions(c, motion_track(data_.skeleton, data_.fps, features, data_.dim), first_frames);
+    const MotionTrack track = motion_track(data_.skeleton, data_.fps, features, data_.dim);
+    add_transitions(c, track, first_frames);
+    add_plausibility(c, track.joints, first_frames, n_frames, prompts);
+  }
+
+  // Jerk, foot skating and root speed inside each segment (never across a transition).
+  void add_plausibility(Collected& c, const JointTrack& track, const std::vector<int>& first_frames,
+                        const std::vector<int>& n_frames, const std::vector<Prompt>& prompts) {
+    for (size_t i = 0; i < first_frames.size(); ++i) {
+      const SegmentJerk j = segment_jerk(track, first_frames[i], n_frames[i]);
+      if (j.values > 0) c.segment_jerk.push_back(j.mean), c.segment_jerk_peak.push_back(j.peak);
+      const FootSkating f = foot_skating(track, feet_, data_.fps, first_frames[i], n_frames[i]);
+      c.skating.skating += f.skating, c.skating.contact += f.contact;
+      if (i < prompts.size())
+        c.speed_by_action[action_of(prompts[i].text)].push_back(
+            mean_root_speed(track, data_.fps, first_frames[i], n_frames[i]));
+    }
   }
 
   void add_transitions(Collected& c, const MotionTrack& t, const std::vector<int>& first_frames) {
@@ -265,11 +296,23 @@ class Evaluation {
       const TransitionJerk j = transition_jerk(c.jerk_curves, gt_mean_jerk_);
       v["peak_jerk"] = j.peak_jerk, v["auj"] = j.area_under_jerk;
     }
+    if (!c.segment_jerk.empty()) {
+      v["seg_jerk"] = mean_interval(c.segment_jerk).mean;
+      v["seg_jerk_peak"] = mean_interval(c.segment_jerk_peak).mean;
+    }
+    if (c.skating.contact > 0) v["skating"] = c.skating.ratio();
+    for (const auto& [action, speeds] : c.speed_by_action) v["speed:" + action] = mean_interval(speeds).mean;
     return v;
   }
 
   static void add(std::map<std::string, std::vector<double>>& into, const std::map<std::string, double>& v) {
     for (const auto& [k, x] : v) into[k].push_back(x);
+  }
+
+  std::vector<std::string> foot_names() const {
+    std::vector<std::string> n;
+    for (int j : feet_) n.push_back(data_.skeleton.names.at(size_t(j)));
+    return n;
   }
 
   MotionTrack track_of(const Sample& s) { return motion_track(data_.skeleton, data_.fps, as_double(s.features), data_.dim); }
@@ -297,6 +340,7 @@ class Evaluation {
             {"diversity_pairs", o_.diversity_pairs},
             {"jerk_window", window_},
             {"gt_mean_jerk", gt_mean_jerk_},
+            {"foot_joints", foot_names()},
             {"evaluator", {{"dataset", ev_.dataset}, {"provenance", ev_.provenance}, {"test_retrieval", ev_.test_retrieval}}},
             {"methods", methods}};
   }
@@ -308,6 +352,7 @@ class Evaluation {
   std::vector<const Sample*> pairs_, clips_;
   torch::Tensor reference_;
   double gt_mean_jerk_ = 0;
+  std::vector<int> feet_;
   int window_ = 30;
   int64_t done_ = 0;
 };

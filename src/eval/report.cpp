@@ -1,5 +1,6 @@
 // report.md (the paper's Table 1 and Table 2 layout, per kind of stream) and report.json.
 #include <cstdio>
+#include <set>
 
 #include "eval/protocol.h"
 #include "util/atomic_file.h"
@@ -23,6 +24,29 @@ std::string table(const StreamResult& s, const std::vector<std::pair<std::string
   for (const EvalRow& row : s.rows) {
     out += "| " + row.method + " |";
     for (const auto& [key, title] : columns) out += " " + cell(row, key) + " |";
+    out += "\n";
+  }
+  return out;
+}
+
+// Rows: the actions seen in any row; columns: the methods (Real first); cells: mean root speed.
+std::string speed_table(const StreamResult& s) {
+  std::set<std::string> actions;
+  for (const EvalRow& row : s.rows)
+    for (const auto& [key, m] : row.metrics)
+      if (key.rfind("speed:", 0) == 0) actions.insert(key.substr(6));
+  if (actions.empty()) return "";
+  std::string out = "| Action |", rule = "|---|";
+  for (const EvalRow& row : s.rows) out += " " + row.method + " |", rule += "---|";
+  out += "\n" + rule + "\n";
+  for (const std::string& a : actions) {
+    out += "| " + a + " |";
+    for (const EvalRow& row : s.rows) {
+      auto it = row.metrics.find("speed:" + a);
+      char buf[32] = "n/a";
+      if (it != row.metrics.end()) std::snprintf(buf, sizeof buf, "%.2f", it->second.mean);
+      out += std::string(" ") + buf + " |";
+    }
     out += "\n";
   }
   return out;
@@ -73,6 +97,16 @@ std::string report_markdown(const EvalReport& report) {
                   "ground-truth mean jerk %.5f.\n",
                   s.value("jerk_window", 0), s.value("gt_mean_jerk", 0.0));
     out += buf;
+    out += "\n### Plausibility inside segments\n\n";
+    out += table(st, {{"seg_jerk", "Jerk (mean) ↓"}, {"seg_jerk_peak", "Jerk (peak) ↓"}, {"skating", "Foot skating ratio ↓"}});
+    std::string feet;
+    for (const auto& f : s.value("foot_joints", nlohmann::json::array())) feet += (feet.empty() ? "" : ", ") + f.get<std::string>();
+    out += "\nJerk per frame^3 inside each segment (FlowMDM's curve: L1 over x, y, z, maximum over joints), mean and "
+           "peak per segment, averaged over segments. Foot skating: the share of foot-joint frames within 5 cm of the "
+           "floor (the 2nd percentile of the clip's foot heights) that move faster than 0.5 m/s; foot joints: " +
+           feet + ".\n";
+    const std::string speeds = speed_table(st);
+    if (!speeds.empty()) out += "\n### Mean root speed per action (m/s)\n\n" + speeds;
   }
   return out;
 }

@@ -37,6 +37,7 @@ class AdamW {
   const NamedParams& params() const { return params_; }
   std::vector<torch::Tensor> param_tensors() const;
   const AdamWOptions& options() const { return options_; }
+  void set_lr(double lr) { options_.lr = lr; }  // warm-up and schedules (TrainOptions::lr_at)
   // Per parameter name; a parameter that has never had a gradient has no entry.
   std::map<std::string, AdamWParamState>& state() { return state_; }
   const std::map<std::string, AdamWParamState>& state() const { return state_; }

@@ -53,9 +53,14 @@ std::vector<std::string> list_checkpoints(const std::string& run_dir) {
 SafeTensorsFile make_checkpoint(const torch::nn::Module& denoiser, const torch::nn::Module& text,
                                 const AdamW& optimizer, const TrainProgress& progress,
                                 const RunConfig& config, const std::vector<float>& mean,
-                                const std::vector<float>& std) {
+                                const std::vector<float>& std, const torch::nn::Module* ema_denoiser,
+                                const torch::nn::Module* ema_text) {
   SafeTensorsFile f = module_state(denoiser, "denoiser.");
   for (auto& [name, t] : module_state(text, "text.").tensors) f.tensors[name] = std::move(t);
+  if (ema_denoiser != nullptr && ema_text != nullptr) {
+    for (auto& [name, t] : module_state(*ema_denoiser, "ema.denoiser.").tensors) f.tensors[name] = std::move(t);
+    for (auto& [name, t] : module_state(*ema_text, "ema.text.").tensors) f.tensors[name] = std::move(t);
+  }
   f.tensors["normalization.mean"] = SafeTensor::from_float(mean, {int64_t(mean.size())});
   f.tensors["normalization.std"] = SafeTensor::from_float(std, {int64_t(std.size())});
   for (const auto& [name, s] : optimizer.state()) {
@@ -127,6 +132,16 @@ void restore_checkpoint(const SafeTensorsFile& checkpoint, const std::string& wh
   for (size_t i = 0; i < 4; ++i) progress.rng[i] = static_cast<uint64_t>(rng[i]);
   progress.seconds = checkpoint.at("train.seconds", where).as_double().at(0);
   check_input(progress.step >= 0, where, "negative step count");
+}
+
+bool restore_ema(const SafeTensorsFile& checkpoint, const std::string& where, torch::nn::Module& ema_denoiser,
+                 torch::nn::Module& ema_text) {
+  bool any = false;
+  for (const auto& [name, t] : checkpoint.tensors) any = any || name.rfind("ema.", 0) == 0;
+  if (!any) return false;
+  load_module_state(ema_denoiser, checkpoint, where, "ema.denoiser.");
+  load_module_state(ema_text, checkpoint, where, "ema.text.");
+  return true;
 }
 
 }  // namespace pcmdm

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "render/chart.h"
 #include "render/image.h"
 #include "render/png_file.h"
 #include "render/text.h"
@@ -156,6 +157,66 @@ void plot_loss_curve(const std::vector<LossRecord>& records, const std::string& 
     render::draw_text(img, p.width - p.right - render::text_width(last, 13), 10, last, 13, {60, 64, 72});
   }
   render::write_png(png_path, img);
+}
+
+std::string format_validation_csv(const std::vector<ValidationRecord>& records, const std::vector<int>& levels) {
+  std::string out = "step,x0_mse";
+  for (int t : levels) out += ",x0_mse_t" + std::to_string(t);
+  out += ",joint_error_m,velocity_error_m,seconds\n";
+  char buf[64];
+  for (const ValidationRecord& r : records) {
+    out += std::to_string(r.step);
+    std::snprintf(buf, sizeof buf, ",%.6g", r.x0_mse);
+    out += buf;
+    for (double v : r.x0_mse_per_level) std::snprintf(buf, sizeof buf, ",%.6g", v), out += buf;
+    std::snprintf(buf, sizeof buf, ",%.6g,%.6g,%.1f\n", r.joint_error, r.velocity_error, r.seconds);
+    out += buf;
+  }
+  return out;
+}
+
+std::vector<ValidationRecord> parse_validation_csv(const std::string& text, int64_t last_step) {
+  std::vector<ValidationRecord> out;
+  std::istringstream in(text);
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    std::vector<double> v;
+    std::istringstream fields(line);
+    std::string f;
+    try {
+      while (std::getline(fields, f, ',')) v.push_back(std::stod(f));
+    } catch (const std::exception&) {
+      break;  // a torn last line ends the log
+    }
+    if (v.size() < 5) break;
+    ValidationRecord r;
+    r.step = int64_t(v[0]);
+    if (r.step > last_step) break;
+    r.x0_mse = v[1];
+    r.x0_mse_per_level.assign(v.begin() + 2, v.end() - 3);
+    r.joint_error = v[v.size() - 3], r.velocity_error = v[v.size() - 2], r.seconds = v.back();
+    out.push_back(r);
+  }
+  return out;
+}
+
+void plot_validation_curve(const std::vector<ValidationRecord>& records, const std::string& png_path,
+                           const std::string& title) {
+  render::ChartSpec spec;
+  spec.title = title;
+  spec.x_label = "step";
+  spec.y_label = "validation (x0 MSE; joint error x10, m)";
+  render::ChartSeries mse{"x0 MSE (Eq. 7, mean of levels)", {}}, joints{"joint error x10 (m)", {}},
+      velocity{"joint velocity error x100 (m/frame)", {}};
+  for (const ValidationRecord& r : records) {
+    mse.points.push_back({double(r.step), r.x0_mse, 0});
+    joints.points.push_back({double(r.step), 10 * r.joint_error, 0});
+    velocity.points.push_back({double(r.step), 100 * r.velocity_error, 0});
+  }
+  spec.series = {mse, joints, velocity};
+  spec.width = 880, spec.height = 480;
+  render::write_chart_png(png_path, spec);
 }
 
 }  // namespace pcmdm

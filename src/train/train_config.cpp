@@ -46,7 +46,29 @@ nlohmann::json TrainOptions::to_json() const {
           {"num_timesteps", num_timesteps},
           {"seed", seed},
           {"save_every", save_every},
-          {"keep_checkpoints", keep_checkpoints}};
+          {"keep_checkpoints", keep_checkpoints},
+          {"ema_decay", ema_decay},
+          {"warmup_steps", warmup_steps},
+          {"lr_schedule", lr_schedule},
+          {"lr_decay_steps", lr_decay_steps},
+          {"min_lr", min_lr},
+          {"lambda_pos", lambda_pos},
+          {"lambda_vel", lambda_vel},
+          {"lambda_fc", lambda_fc},
+          {"min_snr_gamma", min_snr_gamma},
+          {"history_swap_prob", history_swap_prob},
+          {"history_drop_prob", history_drop_prob},
+          {"val_every", val_every}};
+}
+
+double TrainOptions::lr_at(int64_t step) const {
+  double rate = lr;
+  if (lr_schedule == "cosine" && lr_decay_steps > 0) {
+    const double u = std::min(1.0, double(step) / double(lr_decay_steps));
+    rate = min_lr + 0.5 * (lr - min_lr) * (1.0 + std::cos(M_PI * u));
+  }
+  if (warmup_steps > 0 && step < warmup_steps) rate *= double(step) / double(warmup_steps);
+  return rate;
 }
 
 namespace {
@@ -97,6 +119,30 @@ TrainOptions TrainOptions::from_json(const nlohmann::json& j, const std::string&
       o.save_every = json_int(v, where, key);
     else if (key == "keep_checkpoints")
       o.keep_checkpoints = int(json_int(v, where, key));
+    else if (key == "ema_decay")
+      o.ema_decay = json_number(v, where, key);
+    else if (key == "warmup_steps")
+      o.warmup_steps = json_int(v, where, key);
+    else if (key == "lr_schedule")
+      o.lr_schedule = json_string(v, where, key);
+    else if (key == "lr_decay_steps")
+      o.lr_decay_steps = json_int(v, where, key);
+    else if (key == "min_lr")
+      o.min_lr = json_number(v, where, key);
+    else if (key == "lambda_pos")
+      o.lambda_pos = json_number(v, where, key);
+    else if (key == "lambda_vel")
+      o.lambda_vel = json_number(v, where, key);
+    else if (key == "lambda_fc")
+      o.lambda_fc = json_number(v, where, key);
+    else if (key == "min_snr_gamma")
+      o.min_snr_gamma = json_number(v, where, key);
+    else if (key == "history_swap_prob")
+      o.history_swap_prob = json_number(v, where, key);
+    else if (key == "history_drop_prob")
+      o.history_drop_prob = json_number(v, where, key);
+    else if (key == "val_every")
+      o.val_every = json_int(v, where, key);
     else
       fail_input(where, "unknown training option \"" + key + "\"");
   }
@@ -116,6 +162,18 @@ void TrainOptions::validate(const std::string& where) const {
   check_input(num_timesteps >= 2 && num_timesteps <= 100000, where, "num_timesteps must be 2..100000");
   check_input(save_every >= 1, where, "save_every must be at least 1");
   check_input(keep_checkpoints >= 1, where, "keep_checkpoints must be at least 1");
+  check_input(std::isfinite(ema_decay) && ema_decay >= 0 && ema_decay < 1, where, "ema_decay must be in [0, 1)");
+  check_input(warmup_steps >= 0, where, "warmup_steps must be >= 0");
+  check_input(lr_schedule == "constant" || lr_schedule == "cosine", where,
+              "lr_schedule must be constant or cosine, got '" + lr_schedule + "'");
+  check_input(lr_schedule != "cosine" || lr_decay_steps >= 1, where, "a cosine schedule needs lr_decay_steps >= 1");
+  check_input(std::isfinite(min_lr) && min_lr >= 0 && min_lr <= lr, where, "min_lr must be in [0, lr]");
+  for (double l : {lambda_pos, lambda_vel, lambda_fc})
+    check_input(std::isfinite(l) && l >= 0 && l <= 1e6, where, "geometric loss weights must be in [0, 1e6]");
+  check_input(std::isfinite(min_snr_gamma) && min_snr_gamma >= 0, where, "min_snr_gamma must be >= 0 (0 = off)");
+  check_input(history_swap_prob >= 0 && history_drop_prob >= 0 && history_swap_prob + history_drop_prob <= 1, where,
+              "history_swap_prob and history_drop_prob must be >= 0 and sum to at most 1");
+  check_input(val_every >= 0, where, "val_every must be >= 0 (0 = off)");
 }
 
 nlohmann::json RunConfig::to_json() const {
@@ -181,7 +239,8 @@ std::string resume_conflict(const RunConfig& stored, const RunConfig& resumed) {
     return what + " differs";
   };
   nlohmann::json a = stored.train.to_json(), b = resumed.train.to_json();
-  for (const char* free_key : {"steps", "save_every", "keep_checkpoints"}) {
+  for (const char* free_key : {"steps", "save_every", "keep_checkpoints", "val_every", "warmup_steps", "lr_schedule",
+                               "lr_decay_steps", "min_lr"}) {
     a.erase(free_key);
     b.erase(free_key);
   }

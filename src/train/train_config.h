@@ -38,6 +38,20 @@ struct TrainOptions {
   uint64_t seed = 0;
   int64_t save_every = 1000;  // checkpoint period in steps (and always at the end)
   int keep_checkpoints = 2;
+  // The recipe beyond the authors' (docs/TRAINING.md, "Recipe"); every default is the authors' (off).
+  double ema_decay = 0.0;          // exponential moving average of the weights, used for sampling; 0 = off
+  int64_t warmup_steps = 0;        // the rate rises linearly from 0 to lr over these steps
+  std::string lr_schedule = "constant";  // "constant" | "cosine" (lr -> min_lr at lr_decay_steps, then flat)
+  int64_t lr_decay_steps = 0;
+  double min_lr = 0.0;
+  double lambda_pos = 0.0, lambda_vel = 0.0, lambda_fc = 0.0;  // MDM's geometric losses (train/geometric_loss.h)
+  double min_snr_gamma = 0.0;      // min-SNR-gamma weighting of Eq. 7 (Hang et al. 2023); 0 = off
+  double history_swap_prob = 0.0;  // segment 2's past taken from another row's segment 1
+  double history_drop_prob = 0.0;  // segment 2 trained without a past
+  int64_t val_every = 0;           // validation measures every N steps (val.csv); 0 = off
+
+  // The learning rate at `step` (1-based) under warm-up and the schedule.
+  double lr_at(int64_t step) const;
 
   nlohmann::json to_json() const;
   // Missing keys keep their defaults; unknown keys (except "_comments") are refused.
@@ -63,7 +77,8 @@ RunConfig apply_config_file(RunConfig base, const nlohmann::json& file, const st
 nlohmann::json read_json_file(const std::string& path);  // BadInput naming the path
 
 // The fields of two configs that must agree for `resumed` to continue `stored`; "" when they do,
-// else a sentence naming the first difference. steps, save_every and keep_checkpoints may change.
+// else a sentence naming the first difference. steps, save_every, keep_checkpoints, val_every and the
+// learning-rate schedule (warmup_steps, lr_schedule, lr_decay_steps, min_lr) may change.
 std::string resume_conflict(const RunConfig& stored, const RunConfig& resumed);
 
 }  // namespace pcmdm

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fstream>
 
+#include "data/prepare.h"
 #include "model/motion_model.h"
 #include "train/batch_shard.h"
 #include "train/distributed.h"
@@ -14,6 +15,10 @@
 
 namespace pcmdm {
 namespace {
+
+constexpr int kValidationPairs = 64;
+// Step indices of the 1000-step schedule: nearly clean, then up to heavy noise.
+constexpr int kValidationLevels[] = {10, 100, 250, 500, 750};
 
 uLong crc_bytes(uLong crc, const void* data, size_t n) {
   return crc32(crc, reinterpret_cast<const Bytef*>(data), uInt(n));
@@ -134,6 +139,126 @@ Trainer::Trainer(const Dataset& dataset, RunConfig config, std::string run_dir, 
   adam.weight_decay = config_.train.weight_decay;
   optimizer_.emplace(named_parameters(*denoiser_, *text_), adam);
   progress_.rng = rng_.state();
+  const TrainOptions& o = config_.train;
+  if (o.ema_decay > 0) {
+    ema_denoiser_ = Denoiser(config_.denoiser);
+    ema_text_ = BuiltinTextEncoder(config_.text_encoder, config_.vocabulary);
+    ema_denoiser_->to(device_);
+    ema_text_->to(device_);
+    ema_denoiser_->eval();
+    ema_text_->eval();
+    copy_weights_to_ema();
+  }
+  if (o.lambda_pos > 0 || o.lambda_vel > 0 || o.lambda_fc > 0 || o.val_every > 0)
+    kinematics_ = std::make_unique<FeatureKinematics>(skeleton_, mean_, std_, fps_, device_);
+  if (group_ != nullptr)
+    check_input(o.history_swap_prob == 0 && o.history_drop_prob == 0, "training config",
+                "history augmentation (history_swap_prob, history_drop_prob) is not supported with data-parallel "
+                "training yet; train in one process");
+  if (o.val_every > 0) {
+    try {
+      TrainingSet val(dataset, SampleSource::Pairs, 0, Split::Val);
+      BatchPlan plan;
+      const std::vector<size_t> rows = spread_subset(size_t(val.size()), kValidationPairs);
+      for (size_t k = 0; k < rows.size(); ++k) {
+        plan.items.push_back(int64_t(rows[k]));
+        plan.phrasing_first.push_back(0);
+        plan.pair_rows.push_back(int64_t(k));
+        plan.phrasing_second.push_back(0);
+      }
+      val_batch_ = val.materialise(plan, 0, plan.rows()).to(device_);
+    } catch (const Error& e) {
+      if (e.kind() != ErrorKind::BadInput) throw;  // no validation pairs: no validation measures
+    }
+  }
+}
+
+ObjectiveOptions Trainer::objective_options() const {
+  const TrainOptions& o = config_.train;
+  ObjectiveOptions opt;
+  opt.history = o.history;
+  opt.min_snr_gamma = o.min_snr_gamma;
+  opt.kinematics = kinematics_.get();
+  opt.geometric = {o.lambda_pos, o.lambda_vel, o.lambda_fc};
+  return opt;
+}
+
+std::vector<torch::Tensor> Trainer::ema_tensors() const {
+  std::vector<torch::Tensor> out;
+  for (const auto* m : {static_cast<const torch::nn::Module*>(ema_denoiser_.get()),
+                        static_cast<const torch::nn::Module*>(ema_text_.get())}) {
+    for (const auto& p : m->parameters(true)) out.push_back(p);
+    for (const auto& b : m->buffers(true)) out.push_back(b);
+  }
+  return out;
+}
+
+void Trainer::copy_weights_to_ema() {
+  torch::NoGradGuard no_grad;
+  std::vector<torch::Tensor> live;
+  for (const auto* m : {static_cast<const torch::nn::Module*>(denoiser_.get()),
+                        static_cast<const torch::nn::Module*>(text_.get())}) {
+    for (const auto& p : m->parameters(true)) live.push_back(p);
+    for (const auto& b : m->buffers(true)) live.push_back(b);
+  }
+  const std::vector<torch::Tensor> ema = ema_tensors();
+  for (size_t i = 0; i < ema.size(); ++i) ema[i].copy_(live[i]);
+}
+
+// ema <- d ema + (1 - d) theta, with d warmed up as min(decay, (1 + step) / (10 + step)) so the
+// first steps' random weights fade quickly (the usual EMA warm-up of diffusion training code).
+void Trainer::update_ema(int64_t step) {
+  torch::NoGradGuard no_grad;
+  const double d = std::min(config_.train.ema_decay, (1.0 + double(step)) / (10.0 + double(step)));
+  std::vector<torch::Tensor> live;
+  for (const auto& p : denoiser_->parameters(true)) live.push_back(p);
+  for (const auto& p : text_->parameters(true)) live.push_back(p);
+  std::vector<torch::Tensor> ema;
+  for (const auto& p : ema_denoiser_->parameters(true)) ema.push_back(p);
+  for (const auto& p : ema_text_->parameters(true)) ema.push_back(p);
+  for (size_t i = 0; i < ema.size(); ++i) ema[i].mul_(d).add_(live[i], 1.0 - d);
+}
+
+ValidationRecord Trainer::validate() {
+  ValidationRecord r;
+  r.step = progress_.step;
+  r.seconds = progress_.seconds;
+  if (!val_batch_) return r;
+  // The modules that sample: the moving average when there is one.
+  DenoiserImpl& net = ema_denoiser_ ? *ema_denoiser_ : *denoiser_;
+  BuiltinTextEncoderImpl& text = ema_text_ ? *ema_text_ : *text_;
+  const bool was_training = net.is_training();
+  net.eval();
+  text.eval();
+  torch::NoGradGuard no_grad;
+  const TrainBatch& batch = *val_batch_;
+  const int64_t rows = batch.first.rows(), pairs = batch.second.rows();
+  double joint = 0, velocity = 0;
+  for (int level : kValidationLevels) {
+    StepDraws d;
+    d.t = torch::full({rows}, int64_t(level), torch::kInt64).to(device_);
+    d.keep_text_first = torch::ones({rows}, torch::kBool).to(device_);
+    d.keep_text_second = torch::ones({pairs}, torch::kBool).to(device_);
+    torch::manual_seed(uint64_t(level) + 12345);  // the same noise at every validation
+    d.noise_first = torch::randn(batch.first.x0.sizes(), batch.first.x0.options());
+    d.noise_second = torch::randn(batch.second.x0.sizes(), batch.second.x0.options());
+    ObjectiveOptions opt;
+    opt.history = config_.train.history;
+    opt.kinematics = kinematics_.get();
+    opt.geometric = {1.0, 1.0, 0.0};
+    const ObjectiveTerms terms = pair_objective(net, text, diffusion_, batch, d, opt);
+    r.x0_mse_per_level.push_back(terms.x0_mse.item<double>() / 2.0);  // per segment
+    joint += std::sqrt(terms.geometric.position.item<double>() / 2.0);
+    velocity += std::sqrt(terms.geometric.velocity.item<double>() / 2.0);
+  }
+  for (double v : r.x0_mse_per_level) r.x0_mse += v / double(r.x0_mse_per_level.size());
+  r.joint_error = joint / double(r.x0_mse_per_level.size());
+  r.velocity_error = velocity / double(r.x0_mse_per_level.size());
+  if (was_training && !ema_denoiser_) {
+    denoiser_->train();
+    text_->train();
+  }
+  return r;
 }
 
 bool Trainer::writes_files() const { return group_ == nullptr || group_->is_root(); }
@@ -165,6 +290,8 @@ void Trainer::adopt_root_state() {
 
   std::map<std::string, torch::Tensor> by_name(optimizer_->params().begin(), optimizer_->params().end());
   std::vector<torch::Tensor> tensors = optimizer_->param_tensors();
+  if (ema_denoiser_)
+    for (const torch::Tensor& t : ema_tensors()) tensors.push_back(t);
   std::vector<std::string> with_state = root.at("state").get<std::vector<std::string>>();
   for (const std::string& name : with_state) {
     check_input(by_name.count(name) > 0, group_->describe(), "rank 0 has optimiser state for unknown " + name);
@@ -202,9 +329,18 @@ void Trainer::resume(const std::function<void(const std::string&)>& on_message) 
     const std::string conflict = resume_conflict(checkpoint_config(f, path), config_);
     check_input(conflict.empty(), path, "cannot resume: " + conflict);
     restore_checkpoint(f, path, *denoiser_, *text_, *optimizer_, progress_);
+    if (ema_denoiser_ && !restore_ema(f, path, *ema_denoiser_, *ema_text_)) {
+      copy_weights_to_ema();
+      if (on_message) on_message("the checkpoint has no moving average of the weights; it starts here");
+    }
     rng_ = TrainRng::from_state(progress_.rng);
     log_ = read_loss_log(run_dir_ + "/loss.csv", progress_.step);
     write_loss_log(run_dir_ + "/loss.csv", log_);  // drops the lines of steps to be redone
+    if (file_exists(run_dir_ + "/val.csv")) {
+      val_log_ = parse_validation_csv(read_file(run_dir_ + "/val.csv"), progress_.step);
+      write_file_atomic(run_dir_ + "/val.csv",
+                        format_validation_csv(val_log_, {std::begin(kValidationLevels), std::end(kValidationLevels)}));
+    }
     write_file_atomic(run_dir_ + "/run.json", config_.to_json().dump(2) + "\n");
     if (on_message) on_message("resuming " + path + " at step " + std::to_string(progress_.step));
     if (group_ != nullptr) adopt_root_state();
@@ -220,13 +356,13 @@ torch::Tensor Trainer::step_loss(const TrainCallbacks& callbacks, int64_t step) 
   }
   const TrainOptions& o = config_.train;
   const TrainBatch batch = training_set_.batch(progress_.step, o.batch_size, rng_).to(device_);
-  StepDraws draws =
-      draw_step(rng_, batch.first.rows(), batch.second.rows(), o.num_timesteps, o.text_drop_prob);
+  StepDraws draws = draw_step(rng_, batch.first.rows(), batch.second.rows(), o.num_timesteps, o.text_drop_prob,
+                              o.history_swap_prob, o.history_drop_prob);
   draws.t = draws.t.to(device_);
   draws.keep_text_first = draws.keep_text_first.to(device_);
   draws.keep_text_second = draws.keep_text_second.to(device_);
   torch::manual_seed(draws.torch_seed);  // this step's noise and dropout
-  torch::Tensor loss = pair_objective(*denoiser_, *text_, diffusion_, batch, draws, o.history).loss;
+  torch::Tensor loss = pair_objective(*denoiser_, *text_, diffusion_, batch, draws, objective_options()).loss;
   if (callbacks.transform_loss) loss = callbacks.transform_loss(loss, step);
   return loss;
 }
@@ -250,7 +386,7 @@ torch::Tensor Trainer::shard_loss() {
   draws.t = draws.t.to(device_);
   draws.keep_text_first = draws.keep_text_first.to(device_);
   draws.keep_text_second = draws.keep_text_second.to(device_);
-  const ObjectiveTerms terms = pair_objective(*denoiser_, *text_, diffusion_, batch, draws, o.history);
+  const ObjectiveTerms terms = pair_objective(*denoiser_, *text_, diffusion_, batch, draws, objective_options());
   return terms.first + terms.second * shard.second_weight;
 }
 
@@ -290,6 +426,8 @@ TrainResult Trainer::run(const TrainCallbacks& callbacks) {
       break;
     }
     const int64_t step = progress_.step + 1;
+    const double lr = config_.train.lr_at(step);
+    optimizer_->set_lr(lr);
     optimizer_->zero_grad();
     torch::Tensor loss = step_loss(callbacks, step);
     double value = loss.item<double>();
@@ -316,14 +454,28 @@ TrainResult Trainer::run(const TrainCallbacks& callbacks) {
       break;
     }
     optimizer_->step();
+    if (ema_denoiser_) update_ema(step);
     progress_.step = step;
     progress_.rng = rng_.state();
     progress_.seconds = seconds_before + elapsed();
-    const LossRecord record{step, value, config_.train.lr, progress_.seconds, grad_norm};
+    const LossRecord record{step, value, lr, progress_.seconds, grad_norm};
     log_.push_back(record);
     ++session_records;
     if (writes_files()) std::ofstream(csv, std::ios::app) << format_loss_line(record);
     if (callbacks.on_step) callbacks.on_step(record, double(step - first_step) / std::max(elapsed(), 1e-9));
+    const int64_t val_every = config_.train.val_every;
+    if (val_every > 0 && val_batch_ && (step % val_every == 0 || step == total) && writes_files()) {
+      val_log_.push_back(validate());
+      write_file_atomic(run_dir_ + "/val.csv",
+                        format_validation_csv(val_log_, {std::begin(kValidationLevels), std::end(kValidationLevels)}));
+      if (callbacks.on_message) {
+        char line[160];
+        std::snprintf(line, sizeof line, "validation at step %lld: x0 MSE %.4f, joint error %.3f m, velocity error %.4f m/frame",
+                      static_cast<long long>(step), val_log_.back().x0_mse, val_log_.back().joint_error,
+                      val_log_.back().velocity_error);
+        callbacks.on_message(line);
+      }
+    }
     if (step % config_.train.save_every == 0 || step == total) save();
   }
   result.step = progress_.step;
@@ -336,13 +488,15 @@ TrainResult Trainer::run(const TrainCallbacks& callbacks) {
 void Trainer::save() {
   if (!writes_files()) return;
   write_checkpoint(run_dir_,
-                   make_checkpoint(*denoiser_, *text_, *optimizer_, progress_, config_, mean_, std_),
+                   make_checkpoint(*denoiser_, *text_, *optimizer_, progress_, config_, mean_, std_,
+                                   ema_denoiser_ ? ema_denoiser_.get() : nullptr, ema_text_ ? ema_text_.get() : nullptr),
                    progress_.step, config_.train.keep_checkpoints);
   MotionModel model;
   model.config = config_.denoiser;
-  model.denoiser = denoiser_;
-  model.text_encoder = text_.ptr();
-  model.text_module = text_.ptr();
+  // The moving average samples better than the live weights; it is what a run ships.
+  model.denoiser = ema_denoiser_ ? ema_denoiser_ : denoiser_;
+  model.text_encoder = ema_denoiser_ ? ema_text_.ptr() : text_.ptr();
+  model.text_module = ema_denoiser_ ? ema_text_.ptr() : text_.ptr();
   model.mean = mean_;
   model.std = std_;
   model.skeleton = skeleton_;
@@ -355,11 +509,15 @@ void Trainer::save() {
                       {"step", progress_.step},
                       {"recent_loss", mean_of_last(log_, 100)},
                       {"train", config_.train.to_json()},
-                      {"text_encoder", "builtin"}};
+                      {"text_encoder", "builtin"},
+                      {"weights", ema_denoiser_ ? "ema" : "live"}};
   model.save(run_dir_);
   plot_loss_curve(log_, run_dir_ + "/loss.png",
                   "pcmdm train: " + std::string(config_.denoiser.past_frames > 0 ? "PCMDM" : "MDM") + " on " +
                       config_.data.value("name", std::string("data")));
+  if (!val_log_.empty())
+    plot_validation_curve(val_log_, run_dir_ + "/val.png",
+                          "pcmdm train: validation measures (" + std::string(ema_denoiser_ ? "EMA weights" : "weights") + ")");
 }
 
 }  // namespace pcmdm

@@ -24,6 +24,7 @@
 #include "text/builtin_text_encoder.h"
 #include "train/adamw.h"
 #include "train/checkpoint.h"
+#include "train/geometric_loss.h"
 #include "train/loss_log.h"
 #include "train/train_config.h"
 #include "train/training_objective.h"
@@ -82,10 +83,17 @@ class Trainer {
   BuiltinTextEncoderImpl& text_encoder() { return *text_; }
   AdamW& optimizer() { return *optimizer_; }
   void save();  // a checkpoint at the current step, the model folder, loss.csv and loss.png
+  // The validation measures (val.csv) on the fixed validation set; empty without a val split.
+  ValidationRecord validate();
+  bool has_ema() const { return bool(ema_denoiser_); }
 
  private:
   torch::Tensor step_loss(const TrainCallbacks& callbacks, int64_t step);
   torch::Tensor shard_loss();  // this rank's share of the global batch's loss
+  ObjectiveOptions objective_options() const;
+  void update_ema(int64_t step);
+  void copy_weights_to_ema();
+  std::vector<torch::Tensor> ema_tensors() const;  // parameters then buffers, as the live modules
   double clip_gradients();     // returns the global norm before clipping
   bool writes_files() const;   // one process, or rank 0 of a group
   void adopt_root_state();     // every rank: rank 0's weights, optimiser state and progress
@@ -102,6 +110,11 @@ class Trainer {
   DataParallelGroup* group_ = nullptr;
   Denoiser denoiser_{nullptr};
   BuiltinTextEncoder text_{nullptr};
+  Denoiser ema_denoiser_{nullptr};  // the weights' moving average (ema_decay > 0), used for sampling
+  BuiltinTextEncoder ema_text_{nullptr};
+  std::unique_ptr<FeatureKinematics> kinematics_;  // geometric losses and validation, metres
+  std::optional<TrainBatch> val_batch_;           // fixed validation pairs, on device_
+  std::vector<ValidationRecord> val_log_;
   std::optional<AdamW> optimizer_;
   GaussianDiffusion diffusion_;
   TrainingSet training_set_;

@@ -14,6 +14,7 @@
 #include "diffusion/gaussian_diffusion.h"
 #include "model/denoiser.h"
 #include "text/builtin_text_encoder.h"
+#include "train/geometric_loss.h"
 #include "train/train_config.h"
 #include "train/train_rng.h"
 #include "train/training_set.h"
@@ -39,20 +40,51 @@ struct StepDraws {
   // The diffusion noise of each segment, shaped as its x0; undefined: drawn from torch's generator
   // inside pair_objective (data-parallel ranks pass their slice of the global batch's noise).
   torch::Tensor noise_first, noise_second;
+  // History augmentation (undefined when off): segment 2 of pair i takes its past from pair
+  // past_source[i]'s segment 1 (i itself = no swap), or trains with no past where has_past[i] is false.
+  torch::Tensor past_source, has_past;  // [P] int64, [P] bool
 };
-StepDraws draw_step(TrainRng& rng, int64_t rows, int64_t pair_rows, int num_timesteps, double text_drop_prob);
+// swap_prob / drop_prob > 0 draw the history augmentation; at 0 nothing more is drawn, so the
+// draws (and every earlier run) stay as they were.
+StepDraws draw_step(TrainRng& rng, int64_t rows, int64_t pair_rows, int num_timesteps, double text_drop_prob,
+                    double history_swap_prob = 0.0, double history_drop_prob = 0.0);
 
 struct ObjectiveTerms {
   torch::Tensor loss;           // first + second (a scalar)
   torch::Tensor first, second;  // the two Eq. 7 terms; second is 0 without pair rows
   torch::Tensor past;           // [P, h, D] what segment 2 was conditioned on (undefined for MDM)
   torch::Tensor text_first;     // [B, text_dim] the text embeddings segment 1 saw (after dropout)
+  torch::Tensor x0_mse;         // the Eq. 7 part of `loss` (first + second), before any weighting
+  GeometricTerms geometric;     // summed over both segments (zeros when off)
+};
+
+// What a step optimises beyond plain Eq. 7 (all off by default: the authors' objective).
+struct ObjectiveOptions {
+  HistorySource history = HistorySource::Model;
+  double min_snr_gamma = 0.0;                    // per-row weight min(SNR_t, gamma) / gamma on Eq. 7
+  const FeatureKinematics* kinematics = nullptr;  // needed when `geometric` has a weight
+  GeometricWeights geometric;
 };
 
 // One evaluation of the objective. Draws the diffusion noise from torch's generator (seed it
 // with draws.torch_seed first for reproducible steps). Everything must be on the modules' device.
 ObjectiveTerms pair_objective(DenoiserImpl& denoiser, BuiltinTextEncoderImpl& text_encoder,
                               const GaussianDiffusion& diffusion, const TrainBatch& batch,
-                              const StepDraws& draws, HistorySource history);
+                              const StepDraws& draws, const ObjectiveOptions& options);
+inline ObjectiveTerms pair_objective(DenoiserImpl& denoiser, BuiltinTextEncoderImpl& text_encoder,
+                                     const GaussianDiffusion& diffusion, const TrainBatch& batch,
+                                     const StepDraws& draws, HistorySource history) {
+  ObjectiveOptions o;
+  o.history = history;
+  return pair_objective(denoiser, text_encoder, diffusion, batch, draws, o);
+}
+
+// Eq. 7 with a weight per row: sum_b w_b mse_b / B (w undefined = plain masked_mse).
+torch::Tensor weighted_masked_mse(const torch::Tensor& x0_hat, const torch::Tensor& x0, const torch::Tensor& mask,
+                                  const torch::Tensor& row_weights);
+// min-SNR-gamma for x0-prediction (Hang et al. 2023, Sec. 3.4): the x0 loss of Eq. 7 weighted by
+// min(SNR_t, gamma), SNR_t = abar_t / (1 - abar_t), divided by gamma so that the clean end keeps
+// weight 1 (a constant factor, which Adam does not see). [B] float on t's device.
+torch::Tensor min_snr_weights(const GaussianDiffusion& diffusion, const torch::Tensor& t, double gamma);
 
 }  // namespace pcmdm

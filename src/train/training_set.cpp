@@ -20,7 +20,7 @@ TrainBatch TrainBatch::to(torch::Device device) const {
   return b;
 }
 
-TrainingSet::TrainingSet(const Dataset& dataset, SampleSource source, uint64_t seed)
+TrainingSet::TrainingSet(const Dataset& dataset, SampleSource source, uint64_t seed, Split split)
     : dim_(dataset.dim), seed_(seed) {
   check_input(
       dataset.dim > 0 && int(dataset.mean.size()) == dataset.dim && int(dataset.std.size()) == dataset.dim,
@@ -28,7 +28,7 @@ TrainingSet::TrainingSet(const Dataset& dataset, SampleSource source, uint64_t s
       "has no normalisation statistics for its " + std::to_string(dataset.dim) + " feature dimensions");
   auto take = [&](const std::vector<Sample>& samples) {
     for (const Sample& s : samples) {
-      if (s.split != Split::Train) continue;
+      if (s.split != split) continue;
       Item item{s.features, s.segments};
       dataset.normalise(item.features.data(), s.n_frames());
       items_.push_back(std::move(item));
@@ -37,7 +37,7 @@ TrainingSet::TrainingSet(const Dataset& dataset, SampleSource source, uint64_t s
   if (source != SampleSource::Pairs) take(dataset.clips);
   if (source != SampleSource::Clips) take(dataset.pairs);
   check_input(!items_.empty(), "dataset " + dataset.name,
-              std::string("its train split has no ") +
+              std::string("its ") + split_name(split) + " split has no " +
                   (source == SampleSource::Clips   ? "clips"
                    : source == SampleSource::Pairs ? "pairs"
                                                    : "samples") +

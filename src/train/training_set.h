@@ -44,8 +44,9 @@ struct BatchPlan {
 
 class TrainingSet {
  public:
-  // The train split of `dataset` under `source`; BadInput when it holds no sample of that kind.
-  TrainingSet(const Dataset& dataset, SampleSource source, uint64_t seed);
+  // The train split of `dataset` under `source` (or another split: validation); BadInput when it
+  // holds no sample of that kind.
+  TrainingSet(const Dataset& dataset, SampleSource source, uint64_t seed, Split split = Split::Train);
 
   int64_t size() const { return int64_t(items_.size()); }
   int dim() const { return dim_; }

@@ -114,5 +114,28 @@ TEST(Bandai, MissingRootIsBadInput) {
   EXPECT_THROW(prepare_dataset("bandai", empty, {}), Error);
 }
 
+TEST(Bandai, RootsJoinedKeepTheirOwnSplitsAndRefuseTheSameTakeTwice) {
+  if (bandai_root().empty()) GTEST_SKIP() << "Bandai data not found under ../shared/data/bandai";
+  PrepareOptions opt;
+  opt.limit = 8;
+  const std::string ds1 = bandai_root() + "/ds1", ds2 = bandai_root() + "/ds2";
+  const Dataset a = prepare_dataset("bandai", ds1, opt), b = prepare_dataset("bandai", ds2, opt);
+  const Dataset joined = merge_datasets({a, b}, {ds1, ds2});
+  ASSERT_EQ(joined.sources.size(), a.sources.size() + b.sources.size());
+  EXPECT_EQ(joined.clips.size(), a.clips.size() + b.clips.size());
+  EXPECT_EQ(joined.pairs.size(), a.pairs.size() + b.pairs.size());
+  for (size_t i = 0; i < a.sources.size(); ++i) EXPECT_EQ(joined.sources[i].split, a.sources[i].split);
+  for (size_t i = 0; i < b.sources.size(); ++i)
+    EXPECT_EQ(joined.sources[a.sources.size() + i].split, b.sources[i].split);
+  // The statistics are those of the joined train split, not of the first root.
+  EXPECT_NE(joined.mean, a.mean);
+  try {
+    merge_datasets({a, a}, {ds1, ds1 + "/"});
+    FAIL() << "the same takes twice were accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("also in an earlier root"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace pcmdm

@@ -1,0 +1,78 @@
+// The plausibility measures inside segments (jerk, foot skating, root speed) on hand-made tracks.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "eval/metrics.h"
+
+namespace pcmdm {
+namespace {
+
+// One joint (the root) moving along x at `speed` m/s, plus two "feet" given per frame.
+JointTrack walker(int frames, double fps, double speed, const std::vector<double>& foot_x,
+                  const std::vector<double>& foot_y) {
+  JointTrack t;
+  t.n_frames = frames, t.n_joints = 3;
+  t.xyz.assign(size_t(frames) * 9, 0.0);
+  for (int f = 0; f < frames; ++f) {
+    t.at(f, 0)[0] = speed * f / fps, t.at(f, 0)[1] = 0.9;
+    t.at(f, 1)[0] = foot_x[size_t(f)], t.at(f, 1)[1] = foot_y[size_t(f)];
+    t.at(f, 2)[0] = foot_x[size_t(f)], t.at(f, 2)[1] = foot_y[size_t(f)] + 1.0;  // always in the air
+  }
+  return t;
+}
+
+TEST(Plausibility, RootSpeedOfAUniformWalk) {
+  const std::vector<double> zero(30, 0.0);
+  const JointTrack t = walker(30, 30, 1.5, zero, zero);
+  EXPECT_NEAR(mean_root_speed(t, 30, 0, 30), 1.5, 1e-12);
+  EXPECT_NEAR(mean_root_speed(t, 30, 10, 5), 1.5, 1e-12);
+}
+
+TEST(Plausibility, FootJointsAreFoundByName) {
+  EXPECT_EQ(foot_joints({"Hips", "Foot_L", "Toes_L", "Hand_L", "LeftToeBase", "L_Ankle", "Neck"}),
+            (std::vector<int>{1, 2, 4, 5}));
+}
+
+TEST(Plausibility, AStandingFootDoesNotSkateAndASlidingOneDoes) {
+  const int n = 40;
+  std::vector<double> still(n, 0.2), slide(n), ground(n, 0.0);
+  for (int f = 0; f < n; ++f) slide[size_t(f)] = 0.05 * f;  // 1.5 m/s at 30 fps, on the floor
+  const FootSkating ok = foot_skating(walker(n, 30, 1.0, still, ground), {1, 2}, 30, 0, n);
+  EXPECT_EQ(ok.skating, 0);
+  EXPECT_EQ(ok.contact, n - 1);  // foot 2 is a metre up, never in contact
+  const FootSkating bad = foot_skating(walker(n, 30, 1.0, slide, ground), {1, 2}, 30, 0, n);
+  EXPECT_EQ(bad.skating, n - 1);
+  EXPECT_DOUBLE_EQ(bad.ratio(), 1.0);
+}
+
+TEST(Plausibility, ALiftedFootIsNotInContact) {
+  const int n = 20;
+  std::vector<double> slide(n), height(n);
+  for (int f = 0; f < n; ++f) slide[size_t(f)] = 0.05 * f, height[size_t(f)] = f < 2 ? 0.0 : 0.3;
+  const FootSkating s = foot_skating(walker(n, 30, 1.0, slide, height), {1}, 30, 0, n);
+  EXPECT_EQ(s.contact, 1);  // only frame 1 is near the floor
+}
+
+TEST(Plausibility, SegmentJerkOfACubicIsItsThirdDifference) {
+  const int n = 12;
+  std::vector<double> x(n), zero(n, 0.0);
+  for (int f = 0; f < n; ++f) x[size_t(f)] = 0.001 * f * f * f;  // third difference 0.006 everywhere
+  JointTrack t = walker(n, 30, 0.0, x, zero);
+  const SegmentJerk j = segment_jerk(t, 0, n);
+  EXPECT_EQ(j.values, n - 3);
+  EXPECT_NEAR(j.mean, 0.006, 1e-12);  // max over joints: the two feet move the same
+  EXPECT_NEAR(j.peak, 0.006, 1e-12);
+  EXPECT_EQ(segment_jerk(t, 0, 3).values, 0);
+}
+
+TEST(Plausibility, AFlickerHasALargeJerk) {
+  const int n = 12;
+  std::vector<double> x(n), zero(n, 0.0);
+  for (int f = 0; f < n; ++f) x[size_t(f)] = f % 2 ? 0.01 : -0.01;  // 2 cm period-2 flicker
+  const SegmentJerk j = segment_jerk(walker(n, 30, 0.0, x, zero), 0, n);
+  EXPECT_NEAR(j.mean, 0.08, 1e-12);  // (1 + 3 + 3 + 1) x 0.01
+}
+
+}  // namespace
+}  // namespace pcmdm

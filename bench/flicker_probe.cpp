@@ -99,19 +99,23 @@ int main(int argc, char** argv) {
     const Dataset data = load_dataset(data_file);
     std::vector<torch::Tensor> clips;
     std::vector<std::string> texts;
-    for (const Sample& s : data.clips) {
-      if (s.split == Split::Train || s.n_frames() < 60 || clips.size() >= 16) continue;
-      std::vector<float> f(s.features.begin(), s.features.begin() + 60 * D);
-      data.normalise(f.data(), 60);
-      clips.push_back(torch::tensor(f).view({60, D}));
+    std::vector<const Sample*> held_out;  // validation and test clips of 60 frames or more
+    for (const Sample& s : data.clips)
+      if (s.split != Split::Train && s.n_frames() >= 60) held_out.push_back(&s);
+    for (size_t k = 0; k < held_out.size() && held_out.size() >= 16 && clips.size() < 16; ++k) {
+      const Sample& s = *held_out[k * held_out.size() / 16];  // spread over ds1, ds2 and the extra takes
+      const std::vector<float> f(s.features.begin(), s.features.begin() + 60 * D);
+      clips.push_back(model.normalize(torch::tensor(f).view({60, D})));  // the model's statistics
       texts.push_back(s.segments[0].texts[0]);
     }
-    check_input(!clips.empty(), data_file, "no validation or test clips of 60 frames");
+    check_input(clips.size() == 16, data_file, "fewer than 16 validation or test clips of 60 frames");
     const torch::Tensor x0 = torch::stack(clips);  // [B, 60, D]
     const int64_t B = x0.size(0), T = x0.size(1);
     double real_zigzag = 0;
     for (int64_t b = 0; b < B; ++b) real_zigzag += zigzag(x0[b]) / double(B);
-    std::printf("# real validation/test clips: zigzag of the features %.3f\n", real_zigzag);
+    std::printf("# real validation/test clips: zigzag of the features %.3f; largest |normalised feature| %.1f (dim %lld)\n",
+                real_zigzag, x0.abs().max().item<double>(),
+                static_cast<long long>(x0.abs().amax({0, 1}).argmax().item<int64_t>()));
     const torch::Tensor text = model.text_encoder->encode(texts);
     GaussianDiffusion full = GaussianDiffusion::cosine(1000, 1000, torch::kCPU);
     const std::vector<int> periods = {2, 3, 4, 6, 10, 20};
@@ -131,8 +135,7 @@ int main(int argc, char** argv) {
       const int t = levels[li];
       const torch::Tensor steps_t = torch::full({B}, int64_t(t), torch::kInt64);
       const torch::Tensor x_t = full.q_sample(x0, steps_t, torch::randn_like(x0));
-      const torch::Tensor past = model.config.past_frames > 0 ? torch::zeros({B, model.config.past_frames, D}) : torch::Tensor();
-      const torch::Tensor has_past = model.config.past_frames > 0 ? torch::zeros({B}, torch::kBool) : torch::Tensor();
+      const torch::Tensor past, has_past;  // segments without a past (X^h = empty), as segment 1 in training
       const torch::Tensor base = model.denoiser->forward(x_t, steps_t, text, past, has_past);
       const double ac = full.schedule().alphas_cumprod[size_t(t)];
       mse_model.push_back((base - x0).pow(2).mean().item<double>());

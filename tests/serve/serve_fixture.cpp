@@ -21,7 +21,10 @@ Reply reply_of(const httplib::Result& r) {
 
 std::unique_ptr<httplib::Client> client_for(int port) {
   auto c = std::make_unique<httplib::Client>("127.0.0.1", port);
-  c->set_read_timeout(30, 0);
+  // Generous: a test asserts what the server answers, never how fast. On a loaded 2-core machine
+  // the 500-step generations of the limit tests took over 30 s, and a client that gave up first
+  // read as a failed request (status 0).
+  c->set_read_timeout(180, 0);
   return c;
 }
 

@@ -183,25 +183,24 @@ ObjectiveOptions Trainer::objective_options() const {
   return opt;
 }
 
-std::vector<torch::Tensor> Trainer::ema_tensors() const {
+// The parameters (and, with `buffers`, the buffers) of a denoiser and its text encoder, in one
+// fixed order: the live modules and their moving average line up entry by entry.
+static std::vector<torch::Tensor> state_of(const torch::nn::Module& denoiser, const torch::nn::Module& text,
+                                           bool buffers) {
   std::vector<torch::Tensor> out;
-  for (const auto* m : {static_cast<const torch::nn::Module*>(ema_denoiser_.get()),
-                        static_cast<const torch::nn::Module*>(ema_text_.get())}) {
+  for (const torch::nn::Module* m : {&denoiser, &text}) {
     for (const auto& p : m->parameters(true)) out.push_back(p);
-    for (const auto& b : m->buffers(true)) out.push_back(b);
+    if (buffers)
+      for (const auto& b : m->buffers(true)) out.push_back(b);
   }
   return out;
 }
 
+std::vector<torch::Tensor> Trainer::ema_tensors() const { return state_of(*ema_denoiser_, *ema_text_, true); }
+
 void Trainer::copy_weights_to_ema() {
   torch::NoGradGuard no_grad;
-  std::vector<torch::Tensor> live;
-  for (const auto* m : {static_cast<const torch::nn::Module*>(denoiser_.get()),
-                        static_cast<const torch::nn::Module*>(text_.get())}) {
-    for (const auto& p : m->parameters(true)) live.push_back(p);
-    for (const auto& b : m->buffers(true)) live.push_back(b);
-  }
-  const std::vector<torch::Tensor> ema = ema_tensors();
+  const std::vector<torch::Tensor> live = state_of(*denoiser_, *text_, true), ema = ema_tensors();
   for (size_t i = 0; i < ema.size(); ++i) ema[i].copy_(live[i]);
 }
 
@@ -210,12 +209,8 @@ void Trainer::copy_weights_to_ema() {
 void Trainer::update_ema(int64_t step) {
   torch::NoGradGuard no_grad;
   const double d = std::min(config_.train.ema_decay, (1.0 + double(step)) / (10.0 + double(step)));
-  std::vector<torch::Tensor> live;
-  for (const auto& p : denoiser_->parameters(true)) live.push_back(p);
-  for (const auto& p : text_->parameters(true)) live.push_back(p);
-  std::vector<torch::Tensor> ema;
-  for (const auto& p : ema_denoiser_->parameters(true)) ema.push_back(p);
-  for (const auto& p : ema_text_->parameters(true)) ema.push_back(p);
+  const std::vector<torch::Tensor> live = state_of(*denoiser_, *text_, false),
+                                   ema = state_of(*ema_denoiser_, *ema_text_, false);
   for (size_t i = 0; i < ema.size(); ++i) ema[i].mul_(d).add_(live[i], 1.0 - d);
 }
 

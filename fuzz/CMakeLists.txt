@@ -14,6 +14,7 @@ function(pcmdm_fuzz_target name)
 endfunction()
 
 pcmdm_fuzz_target(bvh LIBS pcmdm_io)
+pcmdm_fuzz_target(gltf LIBS pcmdm_io)
 pcmdm_fuzz_target(npy LIBS pcmdm_io)
 pcmdm_fuzz_target(npz LIBS pcmdm_io)
 pcmdm_fuzz_target(safetensors LIBS pcmdm_io)
@@ -26,7 +27,7 @@ pcmdm_fuzz_target(prompt_json LIBS pcmdm_util
 pcmdm_fuzz_target(http_request LIBS pcmdm_util
                   SOURCES ${CMAKE_SOURCE_DIR}/src/serve/api_requests.cpp
                           ${CMAKE_SOURCE_DIR}/src/sampling/prompt.cpp
-                          ${CMAKE_SOURCE_DIR}/src/sampling/sampler_options.cpp)
+                          ${CMAKE_SOURCE_DIR}/src/sampling/sampler_info.cpp)
 
 # Writes the seed corpus from the project's own writers (valid files to mutate from).
 add_executable(fuzz_make_seeds ${CMAKE_CURRENT_SOURCE_DIR}/make_seeds.cpp

@@ -7,6 +7,7 @@
 
 #include "data/dataset_file.h"
 #include "io/bvh.h"
+#include "io/gltf.h"
 #include "io/npy.h"
 #include "io/safetensors.h"
 #include "train/checkpoint_integrity.h"
@@ -113,6 +114,15 @@ int main(int argc, char** argv) {
   seed("bvh", "bandai.bvh", kBandaiBvh);
   const BvhClip clip = parse_bvh(kCmuBvh, "seed");
   seed("bvh", "written.bvh", format_bvh(clip.skeleton, clip.motion, "XYZ"));
+  seed("gltf", "cmu.glb", format_glb(clip.skeleton, clip.motion));
+  Skeleton one_joint;
+  one_joint.names = {"root"};
+  one_joint.parents = {-1};
+  one_joint.offsets = {{0, 0, 0}};
+  Motion still;
+  still.resize(2, 1);
+  still.root_positions = {{0, 1, 0}, {0, 1, 0.1}};
+  seed("gltf", "one-joint.glb", format_glb(one_joint, still));
 
   NpyArray unicode;
   unicode.dtype = NpyDtype::Unicode;

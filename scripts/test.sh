@@ -4,7 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh --with-blender --with-chromium
-if [ ! -d web/node_modules/playwright-core ]; then
+if [ ! -d web/node_modules/playwright-core ] || [ ! -d web/node_modules/gltf-validator ]; then
   (cd web && npm ci --no-audit --no-fund) || echo "test.sh: warning: npm ci failed; the browser test will skip" >&2
 fi
 scripts/build.sh

@@ -55,26 +55,39 @@ for frame in (round(action.frame_range[0]), round(action.frame_range[1])):
         print('PCMDM head %d %s %.6f %.6f %.6f' % (frame, bone.name, h.x, h.y, h.z))
 )PY";
 
-}  // namespace
+// glTF: the scene's fps is set first (the importer places key i at time * fps); the armature's
+// bone count, the action's range and the bone heads (Blender's Z-up, metres) at its first and last frame.
+// Debian 12's numpy dropped np.bool, which the importer still uses: put it back.
+const char* kGltfScript = R"PY(
+import sys
+import numpy
+numpy.bool = bool
+import bpy
+args = sys.argv[sys.argv.index('--') + 1:]
+path, fps = args[0], float(args[1])
+scene = bpy.context.scene
+scene.render.fps = round(fps)
+scene.render.fps_base = round(fps) / fps
+bpy.ops.import_scene.gltf(filepath=path)
+arms = [o for o in scene.objects if o.type == 'ARMATURE']
+print('PCMDM armatures %d' % len(arms))
+arm = arms[0]
+print('PCMDM bones %d' % len(arm.data.bones))
+print('PCMDM frames %d %d' % (scene.frame_start, scene.frame_end))
+action = arm.animation_data.action
+print('PCMDM action %d %d' % (round(action.frame_range[0]), round(action.frame_range[1])))
+print('PCMDM fps %.6f' % (scene.render.fps / scene.render.fps_base))
+for frame in (round(action.frame_range[0]), round(action.frame_range[1])):
+    scene.frame_set(frame)
+    for bone in arm.pose.bones:
+        h = arm.matrix_world @ bone.head
+        print('PCMDM head %d %s %.6f %.6f %.6f' % (frame, bone.name, h.x, h.y, h.z))
+)PY";
 
-std::string run_command(const std::string& command) {
-  std::string out;
-  FILE* p = ::popen(command.c_str(), "r");
-  if (!p) return out;
-  char buf[4096];
-  size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
-  ::pclose(p);
-  return out;
-}
-
-bool blender_on_path() { return std::system("command -v blender > /dev/null 2>&1") == 0; }
-
-BlenderImport blender_import_bvh(const std::string& bvh_path, const std::string& work_dir) {
-  const std::string script = work_dir + "/import.py";
-  std::ofstream(script) << kScript;
+// The "PCMDM ..." lines the scripts print.
+BlenderImport parse_blender_output(std::string output) {
   BlenderImport r;
-  r.output = run_command("timeout 300 blender -b --factory-startup --python '" + script + "' -- '" + bvh_path + "' 2>&1");
+  r.output = std::move(output);
   std::istringstream lines(r.output);
   for (std::string line; std::getline(lines, line);) {
     std::istringstream in(line);
@@ -93,6 +106,35 @@ BlenderImport blender_import_bvh(const std::string& bvh_path, const std::string&
     }
   }
   return r;
+}
+
+}  // namespace
+
+std::string run_command(const std::string& command) {
+  std::string out;
+  FILE* p = ::popen(command.c_str(), "r");
+  if (!p) return out;
+  char buf[4096];
+  size_t n;
+  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
+  ::pclose(p);
+  return out;
+}
+
+bool blender_on_path() { return std::system("command -v blender > /dev/null 2>&1") == 0; }
+
+BlenderImport blender_import_bvh(const std::string& bvh_path, const std::string& work_dir) {
+  const std::string script = work_dir + "/import.py";
+  std::ofstream(script) << kScript;
+  return parse_blender_output(
+      run_command("timeout 300 blender -b --factory-startup --python '" + script + "' -- '" + bvh_path + "' 2>&1"));
+}
+
+BlenderImport blender_import_gltf(const std::string& glb_path, double fps, const std::string& work_dir) {
+  const std::string script = work_dir + "/import_gltf.py";
+  std::ofstream(script) << kGltfScript;
+  return parse_blender_output(run_command("timeout 300 blender -b --factory-startup --python '" + script + "' -- '" +
+                                          glb_path + "' " + std::to_string(fps) + " 2>&1"));
 }
 
 }  // namespace pcmdm::testing

@@ -14,7 +14,7 @@ std::string make_temp_dir(const std::string& tag);
 // Runs a shell command; returns what it printed (stdout; add 2>&1 for stderr too).
 std::string run_command(const std::string& command);
 
-// Blender (Debian's 3.4) importing a BVH headlessly, as users do.
+// Blender (Debian's 3.4) importing a BVH or glTF headlessly, as users do.
 bool blender_on_path();
 struct BlenderImport {
   int bones = -1, scene_first = -1, scene_last = -1, action_first = -1, action_last = -1;
@@ -24,6 +24,8 @@ struct BlenderImport {
   std::string output;  // everything Blender printed, for failure messages
 };
 BlenderImport blender_import_bvh(const std::string& bvh_path, const std::string& work_dir);
+// Blender's glTF importer on a .glb, the scene set to `fps` first; heads are in metres.
+BlenderImport blender_import_gltf(const std::string& glb_path, double fps, const std::string& work_dir);
 }  // namespace pcmdm::testing
 
 #define PCMDM_REQUIRE_SHARED(path_var, rel)                                              \

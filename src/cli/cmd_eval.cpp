@@ -12,6 +12,7 @@
 #include "data/dataset_file.h"
 #include "eval/protocol.h"
 #include "eval/sweep.h"
+#include "sampling/sampler_registry.h"
 #include "util/error.h"
 #include "util/interrupt.h"
 #include "util/progress.h"
@@ -25,17 +26,18 @@ struct EvalArgs {
   bool quiet = false;
 };
 
-// "all" or a comma list of base|independent|autoregressive|inpainting|compositional.
+// "all", or a comma list of "base" (each model's own row; its sampler's name says the same) and
+// the registry's "+ <name>" rows.
 std::vector<std::string> parse_variants(const std::string& text) {
   if (text == "all") return {};
   std::vector<std::string> out;
   std::stringstream in(text);
   std::string v;
   while (std::getline(in, v, ',')) {
-    if (v == "independent" || v == "autoregressive") v = "base";
-    check_input(v == "base" || v == "inpainting" || v == "compositional", "--samplers",
-                "unknown sampler '" + v + "' (expected all, or a comma list of independent/autoregressive "
-                "(the base row), inpainting, compositional)");
+    if (v != "base") {
+      const SamplerInfo& s = find_sampler(sampler_catalogue(), v, "--samplers");
+      if (s.table_row != TableRow::Plus) v = "base";
+    }
     out.push_back(v);
   }
   return out;
@@ -104,7 +106,7 @@ void setup(CLI::App& app) {
   sub->add_option("--evaluator", a->evaluator, "Evaluator folder from `pcmdm train-evaluator`")->required();
   sub->add_option("--data", a->data, "Prepared data set (.pcd); its evaluation split is used")->required();
   sub->add_option("--samplers", a->samplers,
-                  "all, or a comma list of independent|autoregressive (the base row), inpainting, compositional")
+                  "all, or a comma list of base (each model's own row) and " + joined_names(sampler_catalogue(), ", "))
       ->capture_default_str();
   sub->add_option("--reps", a->options.reps, "Repetitions (paper: 10)")->capture_default_str();
   sub->add_option("--samples", a->options.samples, "Streams per repetition (paper: 1000)")->capture_default_str();

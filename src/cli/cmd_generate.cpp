@@ -66,7 +66,7 @@ void setup(CLI::App& app) {
                   "A prompt and its length, \"walk forward:3\" (repeatable, in order); longer than the model's "
                   "trained segments (up to 3600 s) is generated as consecutive windows of the same text");
   sub->add_option("--prompts", a->prompts_file, "JSON file: [{\"text\": \"walk forward\", \"seconds\": 3}, ...]");
-  sub->add_option("--sampler", a->options.sampler, "independent|autoregressive|inpainting|compositional")
+  sub->add_option("--sampler", a->options.sampler, joined_names(sampler_catalogue(), "|"))
       ->capture_default_str();
   sub->add_option("--steps", a->options.steps, "Diffusion steps: 1000 (the full chain) or fewer (respaced; 20 scored best on the shipped model, docs/PERFORMANCE.md)")
       ->capture_default_str();

@@ -361,17 +361,20 @@ class Evaluation {
 
 bool is_pcmdm(const MotionModel& model) { return model.config.past_frames > 0; }
 
+// Each model's own row samples with the registered sampler of its kind (TableRow::MdmBase or
+// PcmdmBase); every TableRow::Plus sampler adds a "<model> + <name>" row.
 std::vector<EvalMethod> paper_methods(MotionModel* mdm, MotionModel* pcmdm, const std::vector<std::string>& variants) {
   auto wanted = [&](const std::string& v) {
     return variants.empty() || std::find(variants.begin(), variants.end(), v) != variants.end();
   };
   std::vector<EvalMethod> out;
-  for (auto [model, name, base] : {std::tuple<MotionModel*, std::string, std::string>{mdm, "MDM", "independent"},
-                                   std::tuple<MotionModel*, std::string, std::string>{pcmdm, "PCMDM", "autoregressive"}}) {
+  for (auto [model, name, own_row] : {std::tuple<MotionModel*, std::string, TableRow>{mdm, "MDM", TableRow::MdmBase},
+                                      std::tuple<MotionModel*, std::string, TableRow>{pcmdm, "PCMDM", TableRow::PcmdmBase}}) {
     if (!model) continue;
-    if (wanted("base")) out.push_back({name, model, base});
-    if (wanted("inpainting")) out.push_back({name + " + inpainting", model, "inpainting"});
-    if (wanted("compositional")) out.push_back({name + " + compositional", model, "compositional"});
+    for (const SamplerInfo& s : sampler_catalogue())
+      if (s.table_row == own_row && wanted("base")) out.push_back({name, model, s.name});
+    for (const SamplerInfo& s : sampler_catalogue())
+      if (s.table_row == TableRow::Plus && wanted(s.name)) out.push_back({name + " + " + s.name, model, s.name});
   }
   return out;
 }

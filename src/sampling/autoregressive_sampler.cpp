@@ -1,6 +1,7 @@
 #include "sampling/autoregressive_sampler.h"
 
-#include "sampling/independent_sampler.h"
+#include "sampling/denoise_loop.h"
+#include "sampling/sampler_registry.h"
 
 namespace pcmdm {
 
@@ -17,6 +18,21 @@ torch::Tensor AutoregressiveSampler::sample(X0Predictor& model, const ReversePro
     generated.push_back(denoise(model, reverse, input, noise, nullptr, [&] { step_done(); })[0]);
   }
   return torch::cat(generated, 0);
+}
+
+SamplerInfo AutoregressiveSampler::info() {
+  SamplerInfo i;
+  i.name = "autoregressive";
+  i.summary = "PCMDM: each segment conditioned on the last h frames of the one before";
+  i.streams = true;
+  i.table_row = TableRow::PcmdmBase;
+  return i;
+}
+
+SamplerEntry autoregressive_sampler_entry() {
+  return {AutoregressiveSampler::info(), [](const SamplerOptions& o) -> std::unique_ptr<Sampler> {
+            return std::make_unique<AutoregressiveSampler>(o);
+          }};
 }
 
 }  // namespace pcmdm

@@ -10,7 +10,8 @@ class AutoregressiveSampler : public Sampler {
   using Sampler::Sampler;
   torch::Tensor sample(X0Predictor& model, const ReverseProcess& reverse,
                        const std::vector<SegmentPlan>& segments, NoiseSource& noise) override;
-  std::string name() const override { return "autoregressive"; }
+  std::string name() const override { return info().name; }
+  static SamplerInfo info();
 };
 
 }  // namespace pcmdm

@@ -18,7 +18,8 @@ class CompositionalSampler : public Sampler {
   using Sampler::Sampler;
   torch::Tensor sample(X0Predictor& model, const ReverseProcess& reverse,
                        const std::vector<SegmentPlan>& segments, NoiseSource& noise) override;
-  std::string name() const override { return "compositional"; }
+  std::string name() const override { return info().name; }
+  static SamplerInfo info();
 
   // Eq. 11: the windows X'^i on a canvas of segments with these lengths.
   static std::vector<Window> make_windows(const std::vector<SegmentPlan>& segments, int transition_frames);
@@ -33,13 +34,12 @@ class CompositionalSampler : public Sampler {
   std::function<void(int64_t t, const torch::Tensor& x0_windows, const torch::Tensor& x0_canvas)> observer;
 
  private:
-  torch::Tensor step(X0Predictor& model, const ReverseProcess& reverse, const torch::Tensor& canvas_t,
-                     int64_t t, NoiseSource& noise);
-  torch::Tensor predict_windows(X0Predictor& model, const torch::Tensor& windows_t, int64_t t);
-  torch::Tensor predict_windows_in_turn(X0Predictor& model, const torch::Tensor& windows_t, int64_t t);
-
-  std::vector<Window> windows_;
-  torch::Tensor texts_, frame_mask_, x0_canvas_;  // x0_canvas_: the previous step's blended x̂_0
+  struct Run;  // one sample() call's state: sample() is reentrant
+  torch::Tensor step(X0Predictor& model, const ReverseProcess& reverse, Run& run, const torch::Tensor& canvas_t,
+                     int64_t t, NoiseSource& noise) const;
+  static torch::Tensor predict_windows(X0Predictor& model, const Run& run, const torch::Tensor& windows_t, int64_t t);
+  static torch::Tensor predict_windows_in_turn(X0Predictor& model, const Run& run, const torch::Tensor& windows_t,
+                                               int64_t t);
 };
 
 }  // namespace pcmdm

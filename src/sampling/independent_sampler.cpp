@@ -1,33 +1,9 @@
 #include "sampling/independent_sampler.h"
 
+#include "sampling/denoise_loop.h"
+#include "sampling/sampler_registry.h"
+
 namespace pcmdm {
-
-torch::Tensor denoise(X0Predictor& model, const ReverseProcess& reverse, DenoiserInput input,
-                      NoiseSource& noise, const X0Edit& edit, const std::function<void()>& on_step) {
-  for (int64_t t = reverse.num_steps() - 1; t >= 0; --t) {
-    torch::Tensor x0_hat = model.predict_x0(input, t);
-    if (edit) edit(x0_hat);
-    input.x_t = reverse.step(input.x_t, x0_hat, t, noise);
-    on_step();
-  }
-  return input.x_t;
-}
-
-DenoiserInput segment_input(const X0Predictor& model, torch::Tensor x_T, const torch::Tensor& text_emb,
-                            const torch::Tensor& past) {
-  DenoiserInput in{std::move(x_T), text_emb.unsqueeze(0), {}, {}, {}};
-  const int h = model.past_frames();
-  if (h == 0) return in;  // MDM: no past encoder
-  auto bool_opts = torch::dtype(torch::kBool).device(in.x_t.device());
-  if (past.defined()) {
-    in.past = past;
-    in.has_past = torch::ones({1}, bool_opts);
-  } else {
-    in.past = torch::zeros({1, h, in.x_t.size(2)}, in.x_t.options());
-    in.has_past = torch::zeros({1}, bool_opts);
-  }
-  return in;
-}
 
 torch::Tensor IndependentSampler::sample(X0Predictor& model, const ReverseProcess& reverse,
                                          const std::vector<SegmentPlan>& segments,
@@ -49,6 +25,21 @@ torch::Tensor IndependentSampler::sample(X0Predictor& model, const ReverseProces
   std::vector<torch::Tensor> parts;
   for (int64_t i = 0; i < n; ++i) parts.push_back(x0[i].narrow(0, 0, segments[i].n_frames));
   return torch::cat(parts, 0);
+}
+
+SamplerInfo IndependentSampler::info() {
+  SamplerInfo i;
+  i.name = "independent";
+  i.summary = "MDM's baseline: every segment on its own, in one batch (transitions jump)";
+  i.streams = true;
+  i.table_row = TableRow::MdmBase;
+  return i;
+}
+
+SamplerEntry independent_sampler_entry() {
+  return {IndependentSampler::info(), [](const SamplerOptions& o) -> std::unique_ptr<Sampler> {
+            return std::make_unique<IndependentSampler>(o);
+          }};
 }
 
 }  // namespace pcmdm

@@ -1,6 +1,8 @@
 #include "sampling/inpainting_sampler.h"
 
-#include "sampling/independent_sampler.h"
+#include "sampling/denoise_loop.h"
+#include "sampling/sampler_registry.h"
+#include "util/error.h"
 
 namespace pcmdm {
 
@@ -33,6 +35,30 @@ torch::Tensor InpaintingSampler::sample(X0Predictor& model, const ReverseProcess
     generated.push_back(y0.narrow(0, k, segment.n_frames));  // drop the k inpainted frames
   }
   return torch::cat(generated, 0);
+}
+
+SamplerInfo InpaintingSampler::info() {
+  SamplerInfo i;
+  i.name = "inpainting";
+  i.summary = "Past Inpainting Sampling (Eq. 8): each segment starts from the last k frames of the one before";
+  i.streams = true;
+  i.check_options = [](const SamplerOptions& o) {
+    check_input(o.inpaint_frames >= 1, "--inpaint-frames", "must be at least 1");
+  };
+  // Segment i > 0 is denoised k frames longer; every segment but the last lends its last k.
+  i.window_frames = [](size_t index, const std::vector<int>& lengths, const SamplerOptions& o) {
+    const int n = lengths[index], k = o.inpaint_frames;
+    check_input(index + 1 == lengths.size() || n >= k, "prompt " + std::to_string(index + 1),
+                std::to_string(n) + " frames is shorter than the " + std::to_string(k) + " inpainting frames");
+    return index > 0 ? n + k : n;
+  };
+  return i;
+}
+
+SamplerEntry inpainting_sampler_entry() {
+  return {InpaintingSampler::info(), [](const SamplerOptions& o) -> std::unique_ptr<Sampler> {
+            return std::make_unique<InpaintingSampler>(o);
+          }};
 }
 
 }  // namespace pcmdm

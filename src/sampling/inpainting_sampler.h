@@ -11,7 +11,8 @@ class InpaintingSampler : public Sampler {
   using Sampler::Sampler;
   torch::Tensor sample(X0Predictor& model, const ReverseProcess& reverse,
                        const std::vector<SegmentPlan>& segments, NoiseSource& noise) override;
-  std::string name() const override { return "inpainting"; }
+  std::string name() const override { return info().name; }
+  static SamplerInfo info();
   // The first k frames of each later segment's final sample, before they were removed: equal to
   // the known frames they were inpainted from (kept for tests and diagnostics).
   const std::vector<torch::Tensor>& inpainted_prefixes() const { return inpainted_prefixes_; }

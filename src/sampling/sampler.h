@@ -1,5 +1,6 @@
 #pragma once
-// The four ways of turning a stream of N prompts into one motion (paper Sec. 4.4, DESIGN.md 6).
+// A way of turning a stream of N prompts into one motion (paper Sec. 4.4; the samplers are
+// listed in samplers.def, docs/SAMPLERS.md compares them).
 // Every sampler works for any N >= 1 and returns the whole canvas [sum L_i, D] of normalised
 // features, segment i occupying frames [first_frame_i, first_frame_i + L_i).
 #include <torch/torch.h>
@@ -10,7 +11,7 @@
 #include <vector>
 
 #include "sampling/reverse_process.h"
-#include "sampling/sampler_options.h"
+#include "sampling/sampler_info.h"
 #include "sampling/x0_predictor.h"
 
 namespace pcmdm {
@@ -39,13 +40,6 @@ class Sampler {
  private:
   int done_ = 0, total_ = 0;
 };
-
-// One of sampler_names(); throws BadInput otherwise.
-std::unique_ptr<Sampler> make_sampler(const std::string& name, const SamplerOptions& options);
-
-// Validates a plan against a sampler's needs (lengths vs. transition/inpaint frames, N >= 1).
-void check_plan(const std::string& sampler, const std::vector<SegmentPlan>& segments,
-                const SamplerOptions& options, int max_frames);
 
 // Shared helpers.
 std::vector<int> first_frames(const std::vector<SegmentPlan>& segments);

@@ -1,9 +1,6 @@
 #pragma once
-// What a sampler is told besides the model and the prompts, and the names samplers go by. Plain
-// C++ (no LibTorch): the request parsers check names and options before any tensor exists.
+// What a sampler is told besides the model and the prompts. Plain C++ (no LibTorch).
 #include <functional>
-#include <string>
-#include <vector>
 
 namespace pcmdm {
 
@@ -17,8 +14,5 @@ struct SamplerOptions {
   bool sequential_windows = false;
   std::function<void(int done, int total)> on_step;  // progress, called after every step
 };
-
-// "independent" | "autoregressive" | "inpainting" | "compositional" (make_sampler's names).
-std::vector<std::string> sampler_names();
 
 }  // namespace pcmdm

@@ -10,7 +10,7 @@
 #include "motion/motion.h"
 #include "sampling/generation_options.h"
 #include "sampling/prompt.h"
-#include "sampling/sampler.h"
+#include "sampling/sampler_registry.h"
 #include "sampling/guided_denoiser.h"
 
 namespace pcmdm {

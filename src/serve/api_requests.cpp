@@ -5,7 +5,6 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
-#include "sampling/sampler_options.h"
 #include "util/error.h"
 
 namespace pcmdm {
@@ -112,9 +111,8 @@ Prompt prompt_from_json(const json& e, const std::string& where, const ServeLimi
 
 }  // namespace
 
-std::vector<std::string> session_sampler_names() { return {"inpainting", "autoregressive", "independent"}; }
-
-GenerateRequest parse_generate_request(const std::string& body, const ServeLimits& limits, uint64_t default_seed) {
+GenerateRequest parse_generate_request(const std::string& body, const ServeLimits& limits, uint64_t default_seed,
+                                       const std::vector<SamplerInfo>& samplers) {
   Body b(body, {"prompts", "sampler", "steps", "ddim", "seed", "guidance", "transition_frames", "inpaint_frames",
                 "format", "strict_words"},
          false);
@@ -128,7 +126,7 @@ GenerateRequest parse_generate_request(const std::string& body, const ServeLimit
               "more than " + std::to_string(limits.max_prompts_per_request) + " prompts in one request");
   for (size_t i = 0; i < prompts.size(); ++i)
     r.prompts.push_back(prompt_from_json(prompts[i], "prompt " + std::to_string(i + 1), limits));
-  r.options.sampler = b.choice("sampler", "compositional", sampler_names());
+  r.options.sampler = b.choice("sampler", "compositional", names_of(samplers));
   r.options.steps = int(b.integer("steps", limits.default_steps, limits.min_steps, limits.max_steps));
   r.options.ddim = b.boolean("ddim", false);
   r.options.guidance_scale = b.number("guidance", 2.0, 0.0, 20.0);
@@ -140,14 +138,14 @@ GenerateRequest parse_generate_request(const std::string& body, const ServeLimit
   return r;
 }
 
-SessionSettings parse_session_request(const std::string& body, const ServeLimits& limits, uint64_t default_seed) {
+SessionSettings parse_session_request(const std::string& body, const ServeLimits& limits, uint64_t default_seed,
+                                      const std::vector<SamplerInfo>& samplers) {
   Body b(body, {"sampler", "steps", "ddim", "seed", "guidance", "inpaint_frames", "revise_frames"}, true);
   SessionSettings s;
-  if (b.has("sampler") && b.value()["sampler"] == "compositional")
-    fail_input("field \"sampler\"",
-               "compositional sampling denoises the whole stream at once, so it cannot grow prompt by "
-               "prompt: use POST /api/generate, or a session with \"revise_frames\" for a blended join");
-  s.sampler = b.choice("sampler", s.sampler, session_sampler_names());
+  if (b.has("sampler") && b.value()["sampler"].is_string())
+    for (const SamplerInfo& info : samplers)
+      if (info.name == b.value()["sampler"] && !info.streams) fail_input("field \"sampler\"", info.why_not_streams);
+  s.sampler = b.choice("sampler", s.sampler, names_of(samplers, true));
   s.steps = int(b.integer("steps", limits.default_steps, limits.min_steps, limits.max_steps));
   s.ddim = b.boolean("ddim", false);
   s.guidance_scale = b.number("guidance", 2.0, 0.0, 20.0);

@@ -13,7 +13,7 @@
 #include "io/bvh.h"
 #include "model/model_card.h"
 #include "sampling/prompt_words.h"
-#include "sampling/sampler.h"
+#include "sampling/sampler_registry.h"
 #include "serve/api_requests.h"
 #include "serve/http_error.h"
 #include "serve/http_front_door.h"
@@ -163,8 +163,8 @@ struct MotionServer::Impl {
       j["vocabulary"] = builtin->tokenizer().words();
     j["provenance"] = model.provenance;
     j["card"] = model_card(model);  // the viewer's "Words the model knows"
-    j["samplers"] = sampler_names();
-    j["session_samplers"] = session_sampler_names();
+    j["samplers"] = names_of(sampler_catalogue());
+    j["session_samplers"] = names_of(sampler_catalogue(), true);
     const ServeLimits& l = options.limits;
     j["limits"] = {{"max_body_bytes", l.max_body_bytes},
                    {"max_prompt_chars", l.max_prompt_chars},
@@ -183,7 +183,7 @@ struct MotionServer::Impl {
 
   // POST /api/generate: the whole stream at once, with any of the four samplers.
   void generate(const httplib::Request& req, httplib::Response& res) {
-    GenerateRequest r = parse_generate_request(req.body, options.limits, random_seed());
+    GenerateRequest r = parse_generate_request(req.body, options.limits, random_seed(), sampler_catalogue());
     std::vector<SegmentPlan> plan;
     for (size_t i = 0; i < r.prompts.size(); ++i)
       plan.push_back({torch::Tensor(), frames_for(model, r.prompts[i], int(i))});
@@ -208,7 +208,7 @@ struct MotionServer::Impl {
   }
 
   void create_session(const httplib::Request& req, httplib::Response& res) {
-    SessionSettings settings = parse_session_request(req.body, options.limits, random_seed());
+    SessionSettings settings = parse_session_request(req.body, options.limits, random_seed(), sampler_catalogue());
     auto session = sessions.create(settings, model);
     send_json(res, 201, session->document());
   }

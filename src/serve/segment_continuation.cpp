@@ -1,6 +1,6 @@
 #include "serve/segment_continuation.h"
 
-#include "sampling/independent_sampler.h"
+#include "sampling/denoise_loop.h"
 #include "sampling/inpainting_sampler.h"
 #include "sampling/sampler.h"
 #include "util/error.h"

@@ -8,7 +8,7 @@
 #include <cmath>
 
 #include "diffusion/gaussian_diffusion.h"
-#include "sampling/independent_sampler.h"
+#include "sampling/denoise_loop.h"
 #include "sampling/noise.h"
 #include "sampling/reverse_process.h"
 

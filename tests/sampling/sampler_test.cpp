@@ -1,9 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include "closed_form_predictors.h"
 #include "sampling/compositional_sampler.h"
 #include "sampling/inpainting_sampler.h"
-#include "sampling/sampler.h"
+#include "sampling/sampler_registry.h"
 #include "util/error.h"
 
 namespace pcmdm {
@@ -23,7 +25,7 @@ struct Fixture {
 
 TEST(Samplers, EverySamplerReturnsTheWholeCanvas) {
   Fixture f;
-  for (const auto& name : sampler_names()) {
+  for (const auto& name : names_of(sampler_catalogue())) {
     AffinePredictor model(6, 3);
     NoiseSource noise(7, torch::kCPU);
     auto sampler = make_sampler(name, SamplerOptions{});
@@ -37,7 +39,7 @@ TEST(Samplers, EverySamplerReturnsTheWholeCanvas) {
 
 TEST(Samplers, SameSeedSameMotionOtherSeedOtherMotion) {
   Fixture f;
-  for (const auto& name : sampler_names()) {
+  for (const auto& name : names_of(sampler_catalogue())) {
     AffinePredictor model(6, 3);
     auto run = [&](uint64_t seed) {
       NoiseSource noise(seed, torch::kCPU);
@@ -50,7 +52,7 @@ TEST(Samplers, SameSeedSameMotionOtherSeedOtherMotion) {
 
 TEST(Samplers, SingleSegmentWorksForEverySampler) {
   Fixture f;
-  for (const auto& name : sampler_names()) {
+  for (const auto& name : names_of(sampler_catalogue())) {
     AffinePredictor model(5, 2);
     NoiseSource noise(1, torch::kCPU);
     auto canvas = make_sampler(name, SamplerOptions{})->sample(model, f.reverse, {{torch::ones({4}), 10}}, noise);
@@ -161,6 +163,48 @@ TEST(CheckPlan, RejectsSegmentsTooShortOrTooLong) {
   EXPECT_THROW(check_plan("independent", plan, options, 20), Error);
   EXPECT_THROW(check_plan("independent", {}, options, 200), Error);
   EXPECT_THROW(make_sampler("bogus", options), Error);
+}
+
+}  // namespace
+}  // namespace pcmdm
+
+namespace pcmdm {
+namespace {
+
+// The registry is the one list: names are unique, every entry builds a sampler answering to its
+// name, and what it says about streaming is what serve offers.
+TEST(SamplerRegistry, EveryEntryBuildsTheSamplerItNames) {
+  std::set<std::string> names;
+  for (const SamplerEntry& e : sampler_registry()) {
+    EXPECT_TRUE(names.insert(e.info.name).second) << e.info.name << " registered twice";
+    EXPECT_FALSE(e.info.summary.empty()) << e.info.name;
+    EXPECT_EQ(e.make(SamplerOptions{})->name(), e.info.name);
+    if (!e.info.streams) EXPECT_FALSE(e.info.why_not_streams.empty()) << e.info.name;
+  }
+  EXPECT_EQ(names_of(sampler_catalogue(), true), (std::vector<std::string>{"independent", "autoregressive", "inpainting"}));
+  EXPECT_EQ(joined_names(sampler_catalogue(), "|"), "independent|autoregressive|inpainting|compositional");
+}
+
+// A run's state belongs to the run: a second sample() started from inside the first (here from
+// its per-step observer) leaves the first one's result as it would have been alone.
+TEST(CompositionalSampler, SampleIsReentrant) {
+  Fixture f;
+  AffinePredictor model(6, 3);
+  CompositionalSampler alone(SamplerOptions{});
+  NoiseSource noise_alone(9, torch::kCPU);
+  const torch::Tensor expected = alone.sample(model, f.reverse, three_segments(), noise_alone);
+
+  CompositionalSampler sampler(SamplerOptions{});
+  int nested = 0;
+  sampler.observer = [&](int64_t t, const torch::Tensor&, const torch::Tensor&) {
+    if (t != 10 || nested++) return;
+    NoiseSource other(1, torch::kCPU);
+    sampler.sample(model, f.reverse, {{torch::ones({4}), 7}}, other);  // another plan entirely
+  };
+  NoiseSource noise(9, torch::kCPU);
+  const torch::Tensor got = sampler.sample(model, f.reverse, three_segments(), noise);
+  EXPECT_EQ(nested, 2);  // the nested run's observer call at t = 10 returned at once
+  EXPECT_TRUE(torch::equal(got, expected));
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include "sampling/sampler_registry.h"
 #include "util/error.h"
 
 namespace pcmdm {
@@ -12,7 +13,7 @@ TEST(ApiRequests, GenerateRequestTakesEveryField) {
   const GenerateRequest r = parse_generate_request(
       R"({"prompts": [{"text": "walk", "seconds": 2}], "sampler": "inpainting", "steps": 20, "ddim": true,
           "seed": 9, "guidance": 3, "transition_frames": 4, "inpaint_frames": 3, "format": "bvh"})",
-      ServeLimits{}, 1);
+      ServeLimits{}, 1, sampler_catalogue());
   ASSERT_EQ(r.prompts.size(), 1u);
   EXPECT_EQ(r.options.sampler, "inpainting");
   EXPECT_EQ(r.options.steps, 20);

@@ -24,7 +24,7 @@ pcmdm_fuzz_target(babel_json LIBS pcmdm_data)
 pcmdm_fuzz_target(dataset_file LIBS pcmdm_data)
 pcmdm_fuzz_target(prompt_json LIBS pcmdm_util
                   SOURCES ${CMAKE_SOURCE_DIR}/src/sampling/prompt.cpp)
-pcmdm_fuzz_target(http_request LIBS pcmdm_util
+pcmdm_fuzz_target(http_request LIBS pcmdm_export
                   SOURCES ${CMAKE_SOURCE_DIR}/src/serve/api_requests.cpp
                           ${CMAKE_SOURCE_DIR}/src/sampling/prompt.cpp
                           ${CMAKE_SOURCE_DIR}/src/sampling/sampler_info.cpp)

@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
-# The plain-C++ test suites (motion, io, data, render) built with AddressSanitizer and
+# The plain-C++ test suites (motion, io, data, render, export) built with AddressSanitizer and
 # UndefinedBehaviorSanitizer (-DPCMDM_SANITIZE=ON) into build-asan/, and run. The LibTorch suites
 # are left out: an ASan build of them does not fit CI's time (docs/RELIABILITY.md, "Sanitizers").
 # Usage: scripts/sanitize.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
-suites=(motion io data render)
+suites=(motion io data render export)
 targets=()
 for s in "${suites[@]}"; do targets+=("test_$s"); done
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPCMDM_SANITIZE=ON >/dev/null

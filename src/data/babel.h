@@ -1,6 +1,6 @@
 #pragma once
 // BABEL frame labels -> single segments and segment pairs, as TEACH / PCMDM build them
-// (docs/DATA.md, DESIGN.md section 3):
+// (docs/DATA.md):
 //   1. segments [floor(start_t * fps), min(floor(end_t * fps), T)) sorted by start (then end)
 //      (floor with a 1e-6 frame tolerance, so decimal times land on the frame they name);
 //   2. t-pose / a-pose segments dropped;

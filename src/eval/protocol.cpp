@@ -6,6 +6,7 @@
 #include <tuple>
 
 #include "eval/evaluator_training.h"
+#include "export/decoded_motion.h"
 #include "motion/features.h"
 #include "sampling/stream_generator.h"
 #include "util/error.h"
@@ -384,10 +385,10 @@ MotionTrack motion_track(const Skeleton& skeleton, double fps, const std::vector
   f.dim = dim;
   f.n_frames = int(features.size() / size_t(dim));
   f.values = features;
-  Skeleton s = skeleton;
-  Motion m = features_to_motion(s, f, fps);
-  convert_to_y_up(s, m);
-  MotionTrack t;
+  const DecodedMotion decoded = decode_features(skeleton, std::move(f), fps);
+  const Skeleton& s = decoded.skeleton;
+  const Motion& m = decoded.motion;
+  MotionTrack t;  // joints in double precision (the decoded ones are float, as written to files)
   const std::vector<Vec3> p = forward_kinematics(s, m);
   t.joints.n_frames = m.n_frames, t.joints.n_joints = m.n_joints;
   t.joints.xyz.reserve(p.size() * 3);

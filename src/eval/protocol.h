@@ -1,5 +1,5 @@
 #pragma once
-// The evaluation protocol of the paper's Tables 1-2 (Sec. 5.2, DESIGN.md section 7): for every
+// The evaluation protocol of the paper's Tables 1-2 (Sec. 5.2, docs/EVALUATION.md): for every
 // method (a trained model and a sampler) and for the real data, repetitions of N streams drawn from
 // the evaluation split, scored with the MotionCLIP evaluator and on joint positions.
 //   stream "pairs": test pairs cut from one clip (prompts and lengths of both segments); the real

@@ -1,4 +1,4 @@
-// The 3 + 6J features (DESIGN.md section 2; testvectors/README.md section 4, the authors'
+// The 3 + 6J features (docs/FEATURES.md; testvectors/README.md section 4, the authors'
 // Globalvelandy): [root height, root planar velocity (2), 6D rotation of every joint], with the
 // heading of frame 0 removed from the root orientation of every frame and from the velocities.
 #include "motion/features.h"

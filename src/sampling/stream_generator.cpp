@@ -3,8 +3,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "io/bvh.h"
-#include "io/npy.h"
+#include "export/motion_files.h"
 #include "sampling/prompt_words.h"
 #include "sampling/segment_windows.h"
 #include "util/atomic_file.h"
@@ -54,19 +53,13 @@ std::vector<SegmentPlan> stream_plan(const MotionModel& model, const std::vector
   return plan;
 }
 
-void convert_to_y_up(Skeleton& skeleton, Motion& motion) {
-  if (skeleton.up_axis == 1) return;
-  // Z-up -> Y-up is a rotation r of the whole world by -90 degrees about X, (x, y, z) -> (x, z, -y).
-  // Rotating the root (its global orientation and position) rotates every joint with it; the rest
-  // offsets stay as they are (the SMPL rest pose is already Y-up in its model frame).
-  const Mat3 r = axis_rotation(0, -M_PI / 2);
-  for (int t = 0; t < motion.n_frames; ++t) motion.rotation(t, 0) = matmul(r, motion.rotation(t, 0));
-  for (auto& p : motion.root_positions) p = pcmdm::apply(r, p);
-  skeleton.up_axis = 1;
-}
-
-static Motion motion_from_canvas(const MotionModel& model, const Features& f) {
-  return features_to_motion(model.skeleton, f, model.fps);
+DecodedMotion decode_canvas(const MotionModel& model, const torch::Tensor& canvas) {
+  const torch::Tensor unnormalised = model.unnormalize(canvas).to(torch::kCPU, torch::kFloat64).contiguous();
+  Features f;
+  f.n_frames = int(unnormalised.size(0));
+  f.dim = int(unnormalised.size(1));
+  f.values.assign(unnormalised.data_ptr<double>(), unnormalised.data_ptr<double>() + unnormalised.numel());
+  return decode_features(model.skeleton, std::move(f), model.fps);
 }
 
 GeneratedMotion generate_stream(MotionModel& model, const std::vector<Prompt>& prompts,
@@ -114,27 +107,12 @@ GeneratedMotion generate_stream(MotionModel& model, const std::vector<Prompt>& p
   torch::Tensor canvas = sampler->sample(denoiser, *reverse, plan, noise);
   g.network_calls = denoiser.network_calls();
 
-  torch::Tensor features = model.unnormalize(canvas).to(torch::kCPU, torch::kFloat64).contiguous();
-  g.features.n_frames = int(features.size(0));
-  g.features.dim = int(features.size(1));
-  g.features.values.assign(features.data_ptr<double>(), features.data_ptr<double>() + features.numel());
-  g.skeleton = model.skeleton;
-  g.motion = motion_from_canvas(model, g.features);
-  convert_to_y_up(g.skeleton, g.motion);
-  const auto positions = forward_kinematics(g.skeleton, g.motion);
-  g.joints.reserve(positions.size() * 3);
-  for (const auto& p : positions)
-    for (double c : p) g.joints.push_back(float(c * g.skeleton.metres_per_unit));
+  static_cast<DecodedMotion&>(g) = decode_canvas(model, canvas);
   return g;
 }
 
 void write_generation(const std::string& out_dir, const GeneratedMotion& g, const GenerationOptions& o) {
-  make_directories(out_dir);
-  const int64_t T = g.motion.n_frames, J = g.motion.n_joints;
-  write_npy(out_dir + "/joints.npy", NpyArray::from_float(g.joints, {T, J, 3}));
-  std::vector<float> f(g.features.values.begin(), g.features.values.end());
-  write_npy(out_dir + "/features.npy", NpyArray::from_float(f, {T, g.features.dim}));
-  write_bvh(out_dir + "/motion.bvh", g.skeleton, g.motion);
+  write_motion_files(out_dir, g);
   nlohmann::json j;
   j["fps"] = g.fps;
   j["sampler"] = o.sampler;

@@ -1,10 +1,11 @@
 #pragma once
 // A stream of prompts in, one long motion out: text embeddings once per prompt, the chosen
-// sampler over the chosen schedule, then features -> motion -> joint positions.
+// sampler over the chosen schedule, then the canvas decoded (export/decoded_motion.h).
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "export/decoded_motion.h"
 #include "model/motion_model.h"
 #include "motion/features.h"
 #include "motion/motion.h"
@@ -15,17 +16,12 @@
 
 namespace pcmdm {
 
-struct GeneratedMotion {
+struct GeneratedMotion : DecodedMotion {
   std::vector<Prompt> prompts;
   std::vector<int> first_frames, n_frames;  // per prompt
   std::vector<int> windows;                 // per prompt: windows of the trained length it took
   std::vector<std::string> read_texts;      // per prompt: the words the text encoder got
   std::vector<std::string> notices;         // how unknown words were read (prompt_words.h)
-  double fps = 30;
-  Features features;            // unnormalised, [T, D]
-  Skeleton skeleton;            // Y-up, in the skeleton's unit
-  Motion motion;                // on `skeleton`
-  std::vector<float> joints;    // [T, J, 3], metres, Y-up
   int64_t network_calls = 0;
 };
 
@@ -41,10 +37,11 @@ std::vector<SegmentPlan> stream_plan(const MotionModel& model, const std::vector
 GeneratedMotion generate_stream(MotionModel& model, const std::vector<Prompt>& prompts,
                                 const GenerationOptions& options);
 
-// Writes joints.npy, features.npy, motion.bvh and segments.json into out_dir (atomically each).
-void write_generation(const std::string& out_dir, const GeneratedMotion& g, const GenerationOptions& o);
+// The canvas [T, D] of normalised features as one decoded clip.
+DecodedMotion decode_canvas(const MotionModel& model, const torch::Tensor& canvas);
 
-// Turns a Z-up skeleton and motion into Y-up ones (BVH, viewers); Y-up input is returned as is.
-void convert_to_y_up(Skeleton& skeleton, Motion& motion);
+// Writes every export format (export/motion_files.h) and segments.json, the record of the
+// prompts and settings, into out_dir (atomically each).
+void write_generation(const std::string& out_dir, const GeneratedMotion& g, const GenerationOptions& o);
 
 }  // namespace pcmdm

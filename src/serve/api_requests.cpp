@@ -1,5 +1,7 @@
 #include "serve/api_requests.h"
 
+#include "export/motion_files.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -133,7 +135,9 @@ GenerateRequest parse_generate_request(const std::string& body, const ServeLimit
   r.options.seed = b.seed(default_seed);
   r.options.sampler_options.transition_frames = int(b.integer("transition_frames", 2, 0, limits.max_transition_frames));
   r.options.sampler_options.inpaint_frames = int(b.integer("inpaint_frames", 2, 1, limits.max_inpaint_frames));
-  r.format = b.choice("format", "json", {"json", "bvh"});
+  std::vector<std::string> formats = {"json"};
+  for (const MotionFormat& f : motion_formats()) formats.push_back(f.name);
+  r.format = b.choice("format", "json", formats);
   r.options.strict_words = b.boolean("strict_words", false);
   return r;
 }

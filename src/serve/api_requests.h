@@ -18,7 +18,7 @@ namespace pcmdm {
 struct GenerateRequest {
   std::vector<Prompt> prompts;
   GenerationOptions options;
-  std::string format = "json";  // "json" | "bvh"
+  std::string format = "json";  // "json", or a motion_formats() name: the file as a download
 };
 GenerateRequest parse_generate_request(const std::string& body, const ServeLimits& limits, uint64_t default_seed,
                                        const std::vector<SamplerInfo>& samplers);

@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-#include "motion/features.h"
 #include "util/error.h"
 
 namespace pcmdm {
@@ -15,18 +14,7 @@ GeneratedMotion motion_from_canvas(const MotionModel& model, const torch::Tensor
   int at = 0;
   for (int n : n_frames) g.first_frames.push_back(at), at += n;
   if (at != canvas.size(0)) fail_internal("motion_from_canvas: segments do not cover the canvas");
-  g.fps = model.fps;
-  torch::Tensor features = model.unnormalize(canvas).to(torch::kCPU, torch::kFloat64).contiguous();
-  g.features.n_frames = int(features.size(0));
-  g.features.dim = int(features.size(1));
-  g.features.values.assign(features.data_ptr<double>(), features.data_ptr<double>() + features.numel());
-  g.skeleton = model.skeleton;
-  g.motion = features_to_motion(model.skeleton, g.features, model.fps);
-  convert_to_y_up(g.skeleton, g.motion);
-  const auto positions = forward_kinematics(g.skeleton, g.motion);
-  g.joints.reserve(positions.size() * 3);
-  for (const auto& p : positions)
-    for (double c : p) g.joints.push_back(float(c * g.skeleton.metres_per_unit));
+  static_cast<DecodedMotion&>(g) = decode_canvas(model, canvas);
   return g;
 }
 

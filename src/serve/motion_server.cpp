@@ -10,7 +10,7 @@
 #include <random>
 #include <thread>
 
-#include "io/bvh.h"
+#include "export/motion_files.h"
 #include "model/model_card.h"
 #include "sampling/prompt_words.h"
 #include "sampling/sampler_registry.h"
@@ -47,10 +47,11 @@ void send_error(httplib::Response& res, int status, const std::string& message) 
   send_json(res, status, {{"error", message}});
 }
 
-void send_attachment(httplib::Response& res, const std::string& text, const std::string& filename) {
+void send_attachment(httplib::Response& res, const std::string& bytes, const std::string& filename,
+                     const std::string& content_type) {
   res.status = 200;
   res.set_header("Content-Disposition", "attachment; filename=\"" + filename + "\"");
-  res.set_content(text, "application/octet-stream");
+  res.set_content(bytes, content_type);
 }
 
 // cpp-httplib parses, routes and answers each request; the connections themselves belong to
@@ -194,7 +195,10 @@ struct MotionServer::Impl {
     const auto t0 = Clock::now();
     GeneratedMotion g = generate_stream(model, r.prompts, r.options);
     const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-    if (r.format == "bvh") return send_attachment(res, format_bvh(g.skeleton, g.motion), "motion.bvh");
+    if (r.format != "json") {  // one of the export formats (export/motion_files.h)
+      const MotionFormat& f = motion_format(r.format, "field \"format\"");
+      return send_attachment(res, f.format(g), f.file, f.content_type);
+    }
     json j = motion_json(g);
     j["sampler"] = r.options.sampler;
     j["steps"] = r.options.steps;
@@ -340,12 +344,16 @@ struct MotionServer::Impl {
     http.Post(session + "/prompts", [this](const httplib::Request& req, httplib::Response& res) {
       guarded(res, [&] { append_prompt(req.matches[1], req, res); });
     });
-    http.Get(session + "/bvh", [this](const httplib::Request& req, httplib::Response& res) {
-      guarded(res, [&] {
-        const std::string id = req.matches[1];
-        send_attachment(res, sessions.get(id)->bvh(), "pcmdm-" + id.substr(0, 8) + ".bvh");
+    // GET /api/sessions/{id}/bvh, /glb, ...: the motion so far in one of the export formats.
+    for (const MotionFormat& f : motion_formats()) {
+      http.Get(session + "/" + f.name, [this, &f](const httplib::Request& req, httplib::Response& res) {
+        guarded(res, [&] {
+          const std::string id = req.matches[1];
+          const std::string extension = f.file.substr(f.file.find('.'));
+          send_attachment(res, sessions.get(id)->download(f), "pcmdm-" + id.substr(0, 8) + extension, f.content_type);
+        });
       });
-    });
+    }
     http.Get(session + "/events", [this](const httplib::Request& req, httplib::Response& res) {
       guarded(res, [&] { event_stream(req.matches[1], req, res); });
     });

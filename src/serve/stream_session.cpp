@@ -7,6 +7,7 @@
 #include "io/bvh.h"
 #include "sampling/guided_denoiser.h"
 #include "serve/http_error.h"
+#include "motion/up_axis.h"
 #include "serve/motion_document.h"
 #include "text/builtin_text_encoder.h"
 #include "util/error.h"
@@ -150,10 +151,10 @@ nlohmann::json StreamSession::document(int from_frame) const {
   return j;
 }
 
-std::string StreamSession::bvh() const {
+std::string StreamSession::download(const MotionFormat& format) const {
   std::lock_guard<std::mutex> lock(mutex_);
   if (motion_.motion.n_frames == 0) throw HttpError(409, "session " + id_ + " has no motion yet: add a prompt first");
-  return format_bvh(motion_.skeleton, motion_.motion);
+  return format.format(motion_);
 }
 
 bool StreamSession::try_begin() {

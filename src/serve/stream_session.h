@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "diffusion/gaussian_diffusion.h"
+#include "export/motion_files.h"
 #include "model/motion_model.h"
 #include "sampling/noise.h"
 #include "sampling/reverse_process.h"
@@ -49,7 +50,7 @@ class StreamSession {
 
   // {"id", settings..., motion_json(...) with joints of frames [from_frame, T), "joints_from"}.
   nlohmann::json document(int from_frame = 0) const;
-  std::string bvh() const;
+  std::string download(const MotionFormat& format) const;  // 409 before the first prompt
 
   // One append at a time per session (409 otherwise).
   bool try_begin();

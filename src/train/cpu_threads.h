@@ -1,5 +1,5 @@
 #pragma once
-// One owner for the CPU cores (DESIGN.md section 5): LibTorch's OpenMP threads and OpenBLAS's own
+// One owner for the CPU cores (docs/TRAINING.md): LibTorch's OpenMP threads and OpenBLAS's own
 // pthreads must not spin against each other. Measured (docs/TRAINING.md): a training step is
 // GEMM-bound, so OpenBLAS owning the cores (torch single-threaded: no OpenMP spin-waiting at all)
 // is fastest; torch owning them with OpenBLAS single-threaded was 4x slower on a busy machine.

@@ -23,7 +23,7 @@ struct GeometricWeights {
   bool any() const { return position > 0 || velocity > 0 || foot_contact > 0; }
 };
 
-// Differentiable features -> joint positions for one skeleton (DESIGN.md's feature layout:
+// Differentiable features -> joint positions for one skeleton (docs/FEATURES.md's layout:
 // [root height, root planar velocity (2), 6D rotation of every joint, root first]).
 class FeatureKinematics {
  public:

@@ -1,5 +1,5 @@
 #pragma once
-// Everything that defines a training run (DESIGN.md section 5, paper Eq. 7): the denoiser, the
+// Everything that defines a training run (docs/TRAINING.md, paper Eq. 7): the denoiser, the
 // built-in text encoder and its vocabulary, and the optimisation settings. Stored as RUN_DIR/run.json
 // and in every checkpoint's metadata, so a resumed run continues the same run.
 #include <cstdint>

@@ -1,5 +1,5 @@
 #pragma once
-// The training loop (DESIGN.md section 5): batches of the train split, the pair objective of
+// The training loop (docs/TRAINING.md): batches of the train split, the pair objective of
 // Eq. 7 (train/training_objective.h), AdamW, checkpoints, the loss log, and the model folder that
 // `pcmdm generate --model RUN_DIR` loads. A run folder holds:
 //   run.json                          the RunConfig

@@ -1,7 +1,7 @@
 // Issue 4's acceptance check on a real trained model (the shipped models/default): on the same
 // prompt streams and seeds, compositional sampling joins segments more smoothly than past
 // inpainting, which joins them more smoothly than independent sampling (Transition Distance,
-// DESIGN.md section 7; the paper's Table 2 ordering).
+// docs/EVALUATION.md; the paper's Table 2 ordering).
 #include <gtest/gtest.h>
 
 #include <filesystem>

@@ -35,6 +35,7 @@ export const createSession = (settings) => request('POST', '/api/sessions', sett
 export const getSession = (id) => request('GET', `/api/sessions/${id}`);
 export const appendPrompt = (id, text, seconds) => request('POST', `/api/sessions/${id}/prompts`, { text, seconds });
 export const bvhUrl = (id) => `/api/sessions/${id}/bvh`;
+export const glbUrl = (id) => `/api/sessions/${id}/glb`;
 
 // Progress of a session's generations: onEvent(name, data) for queued / progress / segment / error.
 export function followEvents(id, onEvent) {

@@ -50,7 +50,7 @@ function refreshTimeline() {
   const m = state.motion;
   timeline.update(m ? m.segments : [], m ? m.nFrames : 0, state.pending, seek);
   const has = m && m.nFrames > 0;
-  $('download-bvh').classList.toggle('disabled', !has);
+  for (const id of ['download-bvh', 'download-glb']) $(id).classList.toggle('disabled', !has || !state.session);
   $('download-json').disabled = !has;
   $('overlay-hint').hidden = has || state.pending !== null;
 }
@@ -87,6 +87,7 @@ async function newSession() {
   view.setSkeleton(state.motion);
   view.setPath(state.motion);
   $('download-bvh').href = api.bvhUrl(doc.id);
+  $('download-glb').href = api.glbUrl(doc.id);
   $('session-info').textContent = `session ${doc.id.slice(0, 8)} · ${doc.sampler} · ${doc.steps} steps · seed ${doc.seed}`;
   state.events = api.followEvents(doc.id, onEvent);
   refreshTimeline();
@@ -197,8 +198,10 @@ async function showDroppedFile(file) {
     if (state.events) state.events.close();
     state.session = null;
     state.events = null;
-    $('download-bvh').classList.add('disabled');
-    $('download-bvh').removeAttribute('href');
+    for (const id of ['download-bvh', 'download-glb']) {
+      $(id).classList.add('disabled');
+      $(id).removeAttribute('href');
+    }
     state.motion = new Motion(doc);
     state.frame = 0;
     view.setSkeleton(state.motion);

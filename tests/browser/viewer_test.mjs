@@ -122,6 +122,32 @@ try {
   check(joints.n_frames === frames && joints.joints.length === frames && joints.joints[0].length === joints.n_joints,
     'the downloaded joints JSON is wrong');
 
+  // Download the glTF, drop it back onto the page: three.js's GLTFLoader and AnimationMixer play it,
+  // and every joint lands where the server's joints put it.
+  const [glbDownload] = await Promise.all([page.waitForEvent('download'), page.click('#download-glb')]);
+  const glbPath = path.join(outDir, 'viewer_download.glb');
+  await glbDownload.saveAs(glbPath);
+  const glb = fs.readFileSync(glbPath);
+  check(glb.subarray(0, 4).toString('latin1') === 'glTF', 'the downloaded .glb is not a glTF binary');
+  const dropped = await page.evaluateHandle((bytes) => {
+    const dt = new DataTransfer();
+    dt.items.add(new File([new Uint8Array(bytes)], 'viewer_download.glb'));
+    return dt;
+  }, [...glb]);
+  await page.dispatchEvent('body', 'drop', { dataTransfer: dropped });
+  await page.waitForFunction(() => window.pcmdmViewer.description().startsWith('viewing viewer_download.glb'), null,
+    { timeout: 10000 });
+  const played = await page.evaluate(() => window.pcmdmViewer.frames());
+  check(played === frames, `the dropped .glb plays ${played} frames, expected ${frames}`);
+  let worst = 0;
+  for (const f of [0, Math.floor(frames / 2), frames - 1]) {
+    for (let j = 0; j < joints.n_joints; ++j) {
+      const p = await page.evaluate(([f, j]) => window.pcmdmViewer.position(f, j), [f, j]);
+      for (let c = 0; c < 3; ++c) worst = Math.max(worst, Math.abs(p[c] - joints.joints[f][j][c]));
+    }
+  }
+  check(worst < 2e-3, `the .glb's joints are up to ${worst} m from the server's`);
+
   if (process.env.SHOT_AT) {  // pause at this fraction of the timeline for the screenshot (docs)
     await page.click('#play-button');
     await page.mouse.click(box.x + box.width * Number(process.env.SHOT_AT), box.y + box.height / 2);

@@ -2,6 +2,7 @@
 // far (a streaming session), and the player carries on through the new segment.
 import * as api from './api.js';
 import { parseBvh } from './bvh.js';
+import { parseGlb } from './gltf.js';
 import { Motion } from './motion.js';
 import { SkeletonView } from './skeleton_view.js';
 import { Timeline } from './timeline.js';
@@ -16,6 +17,13 @@ const state = {
   frame: 0,          // fractional, advanced by the clock while playing
   playing: true,
   pending: null,     // {text, n_frames} while a segment is generated
+};
+
+// Read-only access to what is shown, for the browser test and the console.
+window.pcmdmViewer = {
+  description: () => $('session-info').textContent,
+  frames: () => (state.motion ? state.motion.nFrames : 0),
+  position: (frame, joint) => state.motion.position(frame, joint, { set(x, y, z) { this.xyz = [x, y, z]; } }).xyz,
 };
 
 const view = new SkeletonView($('scene'));
@@ -190,11 +198,12 @@ function showModelCard(card) {
   }
 }
 
-// A BVH file dropped onto the page replaces what is shown; Add (or New session) goes back to
-// generating.
+// A BVH or glTF (.glb) file dropped onto the page replaces what is shown; Add (or New session)
+// goes back to generating.
 async function showDroppedFile(file) {
   try {
-    const doc = parseBvh(await file.text(), file.name);
+    const doc = /\.glb$/i.test(file.name) ? await parseGlb(await file.arrayBuffer(), file.name)
+      : parseBvh(await file.text(), file.name);
     if (state.events) state.events.close();
     state.session = null;
     state.events = null;

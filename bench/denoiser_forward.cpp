@@ -64,10 +64,9 @@ void bench(const std::string& path, int reps, torch::Device device) {
   model->to(device);
   const auto opts = torch::TensorOptions().device(device);
   const auto inputs = [&](int64_t b) {
-    return std::make_tuple(torch::randn({b, frames, cfg.feature_dim}, opts),
-                           torch::randint(0, 1000, {b}, opts.dtype(torch::kInt64)),
-                           torch::randn({b, cfg.text_dim}, opts),
-                           h > 0 ? torch::randn({b, h, cfg.feature_dim}, opts) : torch::Tensor());
+    return std::make_tuple(
+        torch::randn({b, frames, cfg.feature_dim}, opts), torch::randint(0, 1000, {b}, opts.dtype(torch::kInt64)),
+        torch::randn({b, cfg.text_dim}, opts), h > 0 ? torch::randn({b, h, cfg.feature_dim}, opts) : torch::Tensor());
   };
 
   model->eval();
@@ -90,9 +89,9 @@ void bench(const std::string& path, int reps, torch::Device device) {
 
   int64_t params = 0;
   for (const auto& p : model->parameters()) params += p.numel();
-  std::printf("| %s | %d / %d / %d | %.2f M | %.1f ms (cpu %.1f ms) | %.2f s (cpu %.2f s) |\n",
-              path.c_str(), cfg.latent_dim, cfg.num_layers, cfg.ff_dim, params / 1e6, forward.wall_ms,
-              forward.cpu_ms, train.wall_ms / 1000.0, train.cpu_ms / 1000.0);
+  std::printf("| %s | %d / %d / %d | %.2f M | %.1f ms (cpu %.1f ms) | %.2f s (cpu %.2f s) |\n", path.c_str(),
+              cfg.latent_dim, cfg.num_layers, cfg.ff_dim, params / 1e6, forward.wall_ms, forward.cpu_ms,
+              train.wall_ms / 1000.0, train.cpu_ms / 1000.0);
   std::fflush(stdout);
 }
 
@@ -105,17 +104,22 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     const bool has_value = i + 1 < argc;
-    if (a == "--threads" && has_value) threads = std::atoi(argv[++i]);
-    else if (a == "--blas-threads" && has_value) blas_threads = std::atoi(argv[++i]);
-    else if (a == "--reps" && has_value) reps = std::max(1, std::atoi(argv[++i]));
-    else if (a == "--device" && has_value) device_name = argv[++i];
-    else configs.push_back(a);
+    if (a == "--threads" && has_value)
+      threads = std::atoi(argv[++i]);
+    else if (a == "--blas-threads" && has_value)
+      blas_threads = std::atoi(argv[++i]);
+    else if (a == "--reps" && has_value)
+      reps = std::max(1, std::atoi(argv[++i]));
+    else if (a == "--device" && has_value)
+      device_name = argv[++i];
+    else
+      configs.push_back(a);
   }
   try {
     if (threads > 0) torch::set_num_threads(threads);
     if (blas_threads > 0) set_openblas_threads(blas_threads);
-    pcmdm::check_input(device_name == "cpu" || (device_name == "cuda" && torch::cuda::is_available()),
-                       "--device", "\"" + device_name + "\" is not available");
+    pcmdm::check_input(device_name == "cpu" || (device_name == "cuda" && torch::cuda::is_available()), "--device",
+                       "\"" + device_name + "\" is not available");
     const torch::Device device = device_name == "cuda" ? torch::kCUDA : torch::kCPU;
     std::printf("torch threads %d, device %s\n\n", torch::get_num_threads(), device_name.c_str());
     std::printf("| config | latent / layers / FF | parameters | forward, 6 x 97 tokens | train step, batch 32 |\n");

@@ -32,7 +32,8 @@ using namespace pcmdm;
 
 // x [T, D]: zigzag of the second differences over all channels.
 double zigzag(const torch::Tensor& x) {
-  const torch::Tensor a = x.narrow(0, 2, x.size(0) - 2) - 2 * x.narrow(0, 1, x.size(0) - 2) + x.narrow(0, 0, x.size(0) - 2);
+  const torch::Tensor a =
+      x.narrow(0, 2, x.size(0) - 2) - 2 * x.narrow(0, 1, x.size(0) - 2) + x.narrow(0, 0, x.size(0) - 2);
   const torch::Tensor p = a.narrow(0, 0, a.size(0) - 1) * a.narrow(0, 1, a.size(0) - 1);
   const double num = (-p).clamp_min(0).sum().item<double>(), den = p.abs().sum().item<double>();
   return den > 0 ? num / den : 0.0;
@@ -113,15 +114,17 @@ int main(int argc, char** argv) {
     const int64_t B = x0.size(0), T = x0.size(1);
     double real_zigzag = 0;
     for (int64_t b = 0; b < B; ++b) real_zigzag += zigzag(x0[b]) / double(B);
-    std::printf("# real validation/test clips: zigzag of the features %.3f; largest |normalised feature| %.1f (dim %lld)\n",
-                real_zigzag, x0.abs().max().item<double>(),
-                static_cast<long long>(x0.abs().amax({0, 1}).argmax().item<int64_t>()));
+    std::printf(
+        "# real validation/test clips: zigzag of the features %.3f; largest |normalised feature| %.1f (dim %lld)\n",
+        real_zigzag, x0.abs().max().item<double>(),
+        static_cast<long long>(x0.abs().amax({0, 1}).argmax().item<int64_t>()));
     const torch::Tensor text = model.text_encoder->encode(texts);
     GaussianDiffusion full = GaussianDiffusion::cosine(1000, 1000, torch::kCPU);
     const std::vector<int> periods = {2, 3, 4, 6, 10, 20};
     const std::vector<int> levels = {999, 900, 750, 500, 250, 100, 50, 20, 10, 5, 1};
-    std::printf("# 2. denoiser gain g_P(t) for a pattern of period P frames (%lld validation/test clips of %lld frames)\n",
-                static_cast<long long>(B), static_cast<long long>(T));
+    std::printf(
+        "# 2. denoiser gain g_P(t) for a pattern of period P frames (%lld validation/test clips of %lld frames)\n",
+        static_cast<long long>(B), static_cast<long long>(T));
     std::printf("  t     ");
     for (int P : periods) std::printf("   g_P=%-2d", P);
     std::printf("   | a_P(t) per reverse step (1000-step chain):");
@@ -160,7 +163,8 @@ int main(int argc, char** argv) {
     for (size_t li = 0; li < levels.size(); ++li)
       std::printf("  t = %3d: model %.4f, copy %.4f\n", levels[li], mse_model[li], mse_copy[li]);
     // log of the product of a_P over the 1000-step chain, gains interpolated between the levels.
-    std::printf("\nlog10 of the growth of a period-P pattern over the whole 1000-step chain (0 = kept, < 0 = removed):\n");
+    std::printf(
+        "\nlog10 of the growth of a period-P pattern over the whole 1000-step chain (0 = kept, < 0 = removed):\n");
     const Schedule& s = full.schedule();
     for (size_t pi = 0; pi < periods.size(); ++pi) {
       double log_growth = 0;

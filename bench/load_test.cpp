@@ -37,8 +37,8 @@ namespace {
 using Clock = std::chrono::steady_clock;
 int port = 0;
 pid_t server_pid = 0;
-double timeout_seconds = 5;        // the client's budget for one exchange, connect to last byte
-thread_local int last_status = 0;  // of the client's latest answer (0: none), for the tally
+double timeout_seconds = 5;                // the client's budget for one exchange, connect to last byte
+thread_local int last_status = 0;          // of the client's latest answer (0: none), for the tally
 thread_local bool last_timed_out = false;  // the latest exchange ran out of the budget
 thread_local bool missed = false;          // an exchange of this request got no (full) answer
 
@@ -96,9 +96,7 @@ std::string read_all(int fd, Clock::time_point deadline, size_t limit = 64u << 2
   return out;
 }
 
-Clock::time_point budget_from_now() {
-  return Clock::now() + std::chrono::microseconds(int64_t(timeout_seconds * 1e6));
-}
+Clock::time_point budget_from_now() { return Clock::now() + std::chrono::microseconds(int64_t(timeout_seconds * 1e6)); }
 
 struct Reply {
   int status = 0;  // 0: no HTTP answer (connection closed or refused, or not within the budget)
@@ -205,13 +203,18 @@ bool session_stream(std::mt19937& rng) {
       exchange(request("POST", "/api/sessions/" + id + "/prompts", R"({"text": "walk forward", "seconds": 1})"));
   char buf[256];
   if (rng() % 2) ::recv(events, buf, sizeof buf, 0);  // read a little of the stream, or nothing
-  ::close(events);                                     // hang up mid-stream
+  ::close(events);                                    // hang up mid-stream
   const Reply deleted = exchange(request("DELETE", "/api/sessions/" + id));
-  return (appended.status == 200 || busy(appended) || appended.status == 409) && (deleted.status == 204 || busy(deleted));
+  return (appended.status == 200 || busy(appended) || appended.status == 409) &&
+         (deleted.status == 204 || busy(deleted));
 }
 
 bool malformed_json(std::mt19937& rng) {
-  static const char* bodies[] = {"{", "[]", "{\"prompts\": 3}", "\xff\xfe\x00garbage", "{\"prompts\": [{\"text\": 1}]}",
+  static const char* bodies[] = {"{",
+                                 "[]",
+                                 "{\"prompts\": 3}",
+                                 "\xff\xfe\x00garbage",
+                                 "{\"prompts\": [{\"text\": 1}]}",
                                  "{\"prompts\": [{\"text\": \"walk\", \"seconds\": 1e308}]}",
                                  "{\"prompts\": [{\"text\": \"walk\", \"seconds\": 1}], \"steps\": -1}"};
   const Reply r = exchange(request("POST", "/api/generate", bodies[rng() % 7]));
@@ -232,8 +235,9 @@ bool oversize_body(std::mt19937&) {
 
 bool huge_content_length(std::mt19937&) {
   // Claims 10 GB and sends 10 bytes: answered 413 at once, never allocated.
-  const Reply r = exchange("POST /api/generate HTTP/1.1\r\nHost: x\r\nConnection: close\r\n"
-                           "Content-Type: application/json\r\nContent-Length: 10000000000\r\n\r\n{\"prompts\"");
+  const Reply r = exchange(
+      "POST /api/generate HTTP/1.1\r\nHost: x\r\nConnection: close\r\n"
+      "Content-Type: application/json\r\nContent-Length: 10000000000\r\n\r\n{\"prompts\"");
   return r.status == 413;
 }
 
@@ -326,16 +330,23 @@ int main(int argc, char** argv) {
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string flag = argv[i];
     const int v = std::atoi(argv[i + 1]);
-    if (flag == "--port") port = v;
-    else if (flag == "--pid") server_pid = pid_t(v);
-    else if (flag == "--clients") clients = v;
-    else if (flag == "--requests") requests = v;
-    else if (flag == "--rounds") rounds = v;
-    else if (flag == "--timeout") timeout_seconds = std::atof(argv[i + 1]);
+    if (flag == "--port")
+      port = v;
+    else if (flag == "--pid")
+      server_pid = pid_t(v);
+    else if (flag == "--clients")
+      clients = v;
+    else if (flag == "--requests")
+      requests = v;
+    else if (flag == "--rounds")
+      rounds = v;
+    else if (flag == "--timeout")
+      timeout_seconds = std::atof(argv[i + 1]);
   }
   if (port <= 0 || server_pid <= 0 || timeout_seconds <= 0) {
-    std::fprintf(stderr, "usage: pcmdm_load_test --port P --pid SERVER_PID [--clients N] [--requests N] [--rounds N] "
-                         "[--timeout SECONDS]\n");
+    std::fprintf(stderr,
+                 "usage: pcmdm_load_test --port P --pid SERVER_PID [--clients N] [--requests N] [--rounds N] "
+                 "[--timeout SECONDS]\n");
     return 2;
   }
   const double budget = timeout_seconds;
@@ -393,24 +404,26 @@ int main(int argc, char** argv) {
     }
     all_wrong += wrong;
     const bool alive = ::kill(server_pid, 0) == 0;
-    std::printf("round %d: %d requests in %.1f s, %d wrong answers (%d unanswered within %.1f s), 503 x %d; "
-                "server %s, RSS %ld KiB, %d threads\n",
-                round, sent, seconds, wrong, unanswered, timeout_seconds, busy_answers, alive ? "alive" : "GONE",
-                rss_kib(server_pid), threads_of(server_pid));
+    std::printf(
+        "round %d: %d requests in %.1f s, %d wrong answers (%d unanswered within %.1f s), 503 x %d; "
+        "server %s, RSS %ld KiB, %d threads\n",
+        round, sent, seconds, wrong, unanswered, timeout_seconds, busy_answers, alive ? "alive" : "GONE",
+        rss_kib(server_pid), threads_of(server_pid));
     if (!alive) return 1;
     std::printf("  %s\n", health_line().c_str());
   }
-  std::printf("%-38s %6s %6s %6s %8s %8s %8s %6s  %s\n", "request kind", "sent", "wrong", "unansw", "p50", "p99",
-              "max", "503", "answers (HTTP status x count)");
+  std::printf("%-38s %6s %6s %6s %8s %8s %8s %6s  %s\n", "request kind", "sent", "wrong", "unansw", "p50", "p99", "max",
+              "503", "answers (HTTP status x count)");
   int sent = 0, busy_answers = 0;
   for (auto& [name, t] : total) {
     std::string answers;
-    for (auto [status, n] : t.statuses) answers += (status ? std::to_string(status) : "none") + "x" + std::to_string(n) + " ";
+    for (auto [status, n] : t.statuses)
+      answers += (status ? std::to_string(status) : "none") + "x" + std::to_string(n) + " ";
     const int n503 = t.statuses.count(503) ? t.statuses.at(503) : 0;
     sent += t.sent, busy_answers += n503;
-    std::printf("%-38s %6d %6d %6d %6.0fms %6.0fms %6.0fms %5.1f%%  %s\n", name.c_str(), t.sent, t.wrong,
-                t.unanswered, percentile(t.ms, 50), percentile(t.ms, 99), percentile(t.ms, 100),
-                t.sent ? 100.0 * n503 / t.sent : 0.0, answers.c_str());
+    std::printf("%-38s %6d %6d %6d %6.0fms %6.0fms %6.0fms %5.1f%%  %s\n", name.c_str(), t.sent, t.wrong, t.unanswered,
+                percentile(t.ms, 50), percentile(t.ms, 99), percentile(t.ms, 100), t.sent ? 100.0 * n503 / t.sent : 0.0,
+                answers.c_str());
   }
   std::printf("all kinds: %d requests, %d wrong, 503 share %.1f%%\n", sent, all_wrong,
               sent ? 100.0 * busy_answers / sent : 0.0);

@@ -65,10 +65,14 @@ int main(int argc, char** argv) {
   bool time_only = false;
   bool glibc_heap = false;
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--latent") && i + 1 < argc) latent = std::atoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--reps") && i + 1 < argc) reps = std::max(1, std::atoi(argv[++i]));
-    else if (!std::strcmp(argv[i], "--time")) time_only = true;
-    else if (!std::strcmp(argv[i], "--glibc-heap")) glibc_heap = true;
+    if (!std::strcmp(argv[i], "--latent") && i + 1 < argc)
+      latent = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--reps") && i + 1 < argc)
+      reps = std::max(1, std::atoi(argv[++i]));
+    else if (!std::strcmp(argv[i], "--time"))
+      time_only = true;
+    else if (!std::strcmp(argv[i], "--glibc-heap"))
+      glibc_heap = true;
     else {
       std::fprintf(stderr, "usage: %s [--latent N] [--reps N] [--time] [--glibc-heap]\n", argv[0]);
       return 2;
@@ -102,9 +106,9 @@ int main(int argc, char** argv) {
       ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     }
     std::sort(ms.begin(), ms.end());
-    std::printf("denoiser %d/8 forward, %lld x %lld frames, %s, %s: median %.1f ms, min %.1f ms (%d calls)\n",
-                latent, (long long)batch, (long long)frames, threads.c_str(),
-                pcmdm::heap_policy_name(), ms[ms.size() / 2], ms.front(), reps);
+    std::printf("denoiser %d/8 forward, %lld x %lld frames, %s, %s: median %.1f ms, min %.1f ms (%d calls)\n", latent,
+                (long long)batch, (long long)frames, threads.c_str(), pcmdm::heap_policy_name(), ms[ms.size() / 2],
+                ms.front(), reps);
     return 0;
   }
   torch::autograd::profiler::enableProfilerLegacy(
@@ -116,8 +120,8 @@ int main(int argc, char** argv) {
   std::sort(rows.begin(), rows.end(), [](auto& a, auto& b) { return a.second.self_us > b.second.self_us; });
   double all_self = 0;
   for (auto& [name, op] : rows) all_self += op.self_us;
-  std::printf("denoiser %d/8 forward, %lld x %lld frames, %s; per forward (mean of %d):\n\n", latent,
-              (long long)batch, (long long)frames, threads.c_str(), reps);
+  std::printf("denoiser %d/8 forward, %lld x %lld frames, %s; per forward (mean of %d):\n\n", latent, (long long)batch,
+              (long long)frames, threads.c_str(), reps);
   std::printf("| operator | self ms | share | calls |\n|---|---|---|---|\n");
   for (auto& [name, op] : rows) {
     if (op.self_us / all_self < 0.005) continue;

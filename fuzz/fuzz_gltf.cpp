@@ -19,7 +19,8 @@ void check_same(const GlbContents& a, const GlbContents& b) {
         fuzz::finding("a written glTF reads back with other rest translations");
   for (size_t t = 0; t < a.root_translations.size(); ++t)
     for (int k = 0; k < 3; ++k)
-      if (std::abs(a.root_translations[t][k] - b.root_translations[t][k]) > 1e-6 * (1 + std::abs(a.root_translations[t][k])))
+      if (std::abs(a.root_translations[t][k] - b.root_translations[t][k]) >
+          1e-6 * (1 + std::abs(a.root_translations[t][k])))
         fuzz::finding("a written glTF reads back with other root translations");
   for (size_t i = 0; i < a.rotations.size(); ++i) {
     double plus = 0, minus = 0;

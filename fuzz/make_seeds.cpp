@@ -57,12 +57,13 @@ Frame Time: 0.0333333
 )";
 
 // Bandai's layout: a static joint_Root above the hips, six channels on every joint.
-const char* kBandaiBvh = "HIERARCHY\r\nROOT joint_Root\r\n{\r\nOFFSET 0 0 0\r\n"
-                         "CHANNELS 6 Xposition Yposition Zposition Xrotation Yrotation Zrotation\r\n"
-                         "JOINT Hips {\r\nOFFSET 0 90 0\r\n"
-                         "CHANNELS 6 Xposition Yposition Zposition Xrotation Yrotation Zrotation\r\n"
-                         "End Site\r\n{\r\nOFFSET 0 10 0\r\n}\r\n}\r\n}\r\nMOTION\r\nFrames:2\r\n"
-                         "Frame Time: 0.008333\r\n0 0 0 0 0 0 1 90 2 3 4 5\r\n0 0 0 0 0 0 1 91 2 3 4 6\r\n";
+const char* kBandaiBvh =
+    "HIERARCHY\r\nROOT joint_Root\r\n{\r\nOFFSET 0 0 0\r\n"
+    "CHANNELS 6 Xposition Yposition Zposition Xrotation Yrotation Zrotation\r\n"
+    "JOINT Hips {\r\nOFFSET 0 90 0\r\n"
+    "CHANNELS 6 Xposition Yposition Zposition Xrotation Yrotation Zrotation\r\n"
+    "End Site\r\n{\r\nOFFSET 0 10 0\r\n}\r\n}\r\n}\r\nMOTION\r\nFrames:2\r\n"
+    "Frame Time: 0.008333\r\n0 0 0 0 0 0 1 90 2 3 4 5\r\n0 0 0 0 0 0 1 91 2 3 4 6\r\n";
 
 Dataset tiny_dataset() {
   Dataset d;
@@ -140,8 +141,10 @@ int main(int argc, char** argv) {
   seed("npy", "u6.npy", serialize_npy(unicode));
   seed("npy", "b1.npy", serialize_npy(flags));
   seed("npz", "amass.npz",
-       serialize_npz({{"poses", poses}, {"trans", NpyArray::from_float({0, 0, 0, 0, 0, 1}, {2, 3})},
-                      {"mocap_framerate", NpyArray::from_double({120.0}, {})}, {"gender", unicode}}));
+       serialize_npz({{"poses", poses},
+                      {"trans", NpyArray::from_float({0, 0, 0, 0, 0, 1}, {2, 3})},
+                      {"mocap_framerate", NpyArray::from_double({120.0}, {})},
+                      {"gender", unicode}}));
   seed("npz", "empty.npz", serialize_npz({}));
 
   SafeTensorsFile st;

@@ -19,8 +19,8 @@ std::string shared_dir() {
 }
 
 std::string make_temp_dir(const std::string& tag) {
-  std::filesystem::path p = std::filesystem::temp_directory_path() /
-                            ("pcmdm-test-" + tag + "-" + std::to_string(::getpid()));
+  std::filesystem::path p =
+      std::filesystem::temp_directory_path() / ("pcmdm-test-" + tag + "-" + std::to_string(::getpid()));
   std::filesystem::create_directories(p);
   return p.string();
 }

@@ -28,7 +28,7 @@ BlenderImport blender_import_bvh(const std::string& bvh_path, const std::string&
 BlenderImport blender_import_gltf(const std::string& glb_path, double fps, const std::string& work_dir);
 }  // namespace pcmdm::testing
 
-#define PCMDM_REQUIRE_SHARED(path_var, rel)                                              \
-  std::string path_var = ::pcmdm::testing::shared_dir();                                 \
-  if (path_var.empty()) GTEST_SKIP() << "../shared not found (set PCMDM_SHARED)";        \
+#define PCMDM_REQUIRE_SHARED(path_var, rel)                                       \
+  std::string path_var = ::pcmdm::testing::shared_dir();                          \
+  if (path_var.empty()) GTEST_SKIP() << "../shared not found (set PCMDM_SHARED)"; \
   path_var += "/" rel

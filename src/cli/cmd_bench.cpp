@@ -128,7 +128,7 @@ class ClipPromptEncoder {
     ids_ = ids_.to(device);
     embeddings_ = tower_->forward(ids_);
   }
-  torch::Tensor embeddings() const { return embeddings_; }     // [P, 512], each prompt once
+  torch::Tensor embeddings() const { return embeddings_; }  // [P, 512], each prompt once
   torch::Tensor encode(int64_t prompt) { return tower_->forward(ids_.narrow(0, prompt, 1)); }  // again
   // Which prompt a row's (cached) embedding belongs to.
   int64_t prompt_of(const torch::Tensor& row) const {
@@ -155,7 +155,8 @@ class ReferenceLoopPredictor : public X0Predictor {
     std::vector<torch::Tensor> rows;
     for (int64_t b = 0; b < in.x_t.size(0); ++b) {
       auto row = [&](const torch::Tensor& t) { return t.defined() ? t.narrow(0, b, 1) : t; };
-      auto timesteps = torch::full({1}, diffusion_.model_timestep(step), torch::dtype(torch::kLong).device(in.x_t.device()));
+      auto timesteps =
+          torch::full({1}, diffusion_.model_timestep(step), torch::dtype(torch::kLong).device(in.x_t.device()));
       // MDM encodes the prompt in both branches (the unconditional one then masks it out).
       auto text = [&] { return reencode_text_ ? text_.encode(text_.prompt_of(in.text_emb[b])) : row(in.text_emb); };
       auto cond = net_->forward(row(in.x_t), timesteps, text(), row(in.past), row(in.has_past), row(in.frame_mask));
@@ -211,11 +212,12 @@ struct BenchArgs {
 // Long segments: one prompt far longer than the trained segments, as consecutive windows.
 void bench_long_segments(MotionModel& model, bool quick) {
   const int long_steps = quick ? 10 : 20;
-  std::printf("\nLong segments: one prompt, \"walk:N\", generated as windows of at most %d frames joined by "
-              "compositional sampling (%d steps, CFG 2); peak resident memory of the whole process.\n\n"
-              "| seconds of motion | windows | seconds to generate | real-time factor | peak MiB | network calls |\n"
-              "|---|---|---|---|---|---|\n",
-              model.max_frames, long_steps);
+  std::printf(
+      "\nLong segments: one prompt, \"walk:N\", generated as windows of at most %d frames joined by "
+      "compositional sampling (%d steps, CFG 2); peak resident memory of the whole process.\n\n"
+      "| seconds of motion | windows | seconds to generate | real-time factor | peak MiB | network calls |\n"
+      "|---|---|---|---|---|---|\n",
+      model.max_frames, long_steps);
   for (double seconds : quick ? std::vector<double>{60} : std::vector<double>{60, 600}) {
     GenerationOptions o;
     o.steps = long_steps;
@@ -223,8 +225,8 @@ void bench_long_segments(MotionModel& model, bool quick) {
     auto t0 = Clock::now();
     const GeneratedMotion g = generate_stream(model, {{"walk", seconds}}, o);
     const double s = seconds_since(t0);
-    std::printf("| %.0f | %d | %.2f | %.1f | %.0f | %lld |\n", seconds, g.windows[0], s, seconds / s,
-                peak_memory_mib(), (long long)g.network_calls);
+    std::printf("| %.0f | %d | %.2f | %.1f | %.0f | %lld |\n", seconds, g.windows[0], s, seconds / s, peak_memory_mib(),
+                (long long)g.network_calls);
     std::fflush(stdout);
   }
 }
@@ -233,9 +235,11 @@ void bench_shipped_model(const std::string& dir, torch::Device device, bool quic
   MotionModel model = MotionModel::load(dir, device);
   const std::vector<Prompt> demo = {{"walk happily", 3}, {"wave right hand", 3}, {"bow", 2}};
   const DenoiserConfig& c = model.config;
-  std::printf("\nShipped model `%s` (latent %d, %d layers, h = %d): the README's demo, %s -> %s -> %s (8 s), "
-              "compositional, CFG 2.\n\n",
-              dir.c_str(), int(c.latent_dim), int(c.num_layers), int(c.past_frames), demo[0].text.c_str(), demo[1].text.c_str(), demo[2].text.c_str());
+  std::printf(
+      "\nShipped model `%s` (latent %d, %d layers, h = %d): the README's demo, %s -> %s -> %s (8 s), "
+      "compositional, CFG 2.\n\n",
+      dir.c_str(), int(c.latent_dim), int(c.num_layers), int(c.past_frames), demo[0].text.c_str(), demo[1].text.c_str(),
+      demo[2].text.c_str());
   std::printf("| steps | seconds | real-time factor | network calls |\n|---|---|---|---|\n");
   for (int steps : quick ? std::vector<int>{10, 20} : std::vector<int>{20, 50, 100, 1000}) {
     GenerationOptions o;
@@ -251,9 +255,10 @@ void bench_shipped_model(const std::string& dir, torch::Device device, bool quic
   // The viewer's default session (serve/api_requests.h SessionSettings): each prompt typed is one append.
   const SessionSettings settings;
   StreamSession session("bench", settings, model);
-  std::printf("\n`pcmdm serve` session, default settings (%s, %d steps, k = %d): seconds until each typed segment "
-              "arrives.\n\n| segment | prompt | seconds of motion | seconds to generate |\n|---|---|---|---|\n",
-              settings.sampler.c_str(), settings.steps, settings.inpaint_frames);
+  std::printf(
+      "\n`pcmdm serve` session, default settings (%s, %d steps, k = %d): seconds until each typed segment "
+      "arrives.\n\n| segment | prompt | seconds of motion | seconds to generate |\n|---|---|---|---|\n",
+      settings.sampler.c_str(), settings.steps, settings.inpaint_frames);
   for (size_t i = 0; i < demo.size(); ++i) {
     auto t0 = Clock::now();
     session.append(model, demo[i], nullptr);
@@ -267,12 +272,14 @@ void run_bench(const BenchArgs& a) {
   const torch::Device device = parse_device(a.device);
   const std::string threads = configure_cpu_threads();
   const double min_seconds = a.quick ? 0.5 : 2.0;
-  const std::vector<int> step_counts =
-      !a.steps.empty() ? a.steps : a.quick ? std::vector<int>{10} : std::vector<int>{50, 1000};
+  const std::vector<int> step_counts = !a.steps.empty() ? a.steps
+                                       : a.quick        ? std::vector<int>{10}
+                                                        : std::vector<int>{50, 1000};
   for (int s : step_counts) check_input(s >= 1 && s <= 1000, "--steps", "step counts must lie in [1, 1000]");
   const std::vector<std::string> prompts = {"walk forward", "wave right hand", "bow"};
   if (a.long_only) {
-    std::printf("pcmdm bench --long-segments (%s, %s, %s)\n", device.str().c_str(), threads.c_str(), heap_policy_name());
+    std::printf("pcmdm bench --long-segments (%s, %s, %s)\n", device.str().c_str(), threads.c_str(),
+                heap_policy_name());
     MotionModel model = MotionModel::load(a.model, device);
     bench_long_segments(model, a.quick);
     return;
@@ -296,10 +303,12 @@ void run_bench(const BenchArgs& a) {
     std::printf("| %s | %.1f | %.1f | %.0f | %.1f | %.0f%% |\n", name.c_str(), limit / 1e9, f.seconds_per_call * 1e3,
                 f.tokens_per_second, f.flops_per_second / 1e9, 100 * f.flops_per_second / limit);
   }
-  std::printf("\nStandard workload: 3 prompts x 3 s (90 frames) at 30 fps, compositional, L_Tr 2, CFG 2, CLIP "
-              "ViT-B/32 text tower. Batched: one forward call per step, each prompt encoded once. Reference loop: "
-              "one call per window and CFG branch, the text tower re-run in every call (MDM's forward()).\n\n");
-  std::printf("| model | steps | batched s | real-time factor | peak MiB | calls | reference-loop s | calls | speed-up |\n");
+  std::printf(
+      "\nStandard workload: 3 prompts x 3 s (90 frames) at 30 fps, compositional, L_Tr 2, CFG 2, CLIP "
+      "ViT-B/32 text tower. Batched: one forward call per step, each prompt encoded once. Reference loop: "
+      "one call per window and CFG branch, the text tower re-run in every call (MDM's forward()).\n\n");
+  std::printf(
+      "| model | steps | batched s | real-time factor | peak MiB | calls | reference-loop s | calls | speed-up |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|\n");
   ClipPromptEncoder clip(prompts.size(), device);
   std::vector<SegmentPlan> plan;
@@ -322,9 +331,11 @@ void run_bench(const BenchArgs& a) {
   // What each step from the reference loop to the batched sampler buys, one change at a time.
   const int steps = *std::min_element(step_counts.begin(), step_counts.end());
   const std::string name = models.front().first;
-  std::printf("\nFrom the reference loop to the batched sampler, one change at a time (%s, %d steps):\n\n"
-              "| sampler | calls | seconds | speed-up over the row above | over the reference loop |\n"
-              "|---|---|---|---|---|\n", name.c_str(), steps);
+  std::printf(
+      "\nFrom the reference loop to the batched sampler, one change at a time (%s, %d steps):\n\n"
+      "| sampler | calls | seconds | speed-up over the row above | over the reference loop |\n"
+      "|---|---|---|---|---|\n",
+      name.c_str(), steps);
   Denoiser& net = nets.at(name);
   auto diffusion = GaussianDiffusion::cosine(1000, steps, device);
   ReferenceLoopPredictor reencoding(net, clip, diffusion, 2.0, true), cached(net, clip, diffusion, 2.0, false);

@@ -102,7 +102,8 @@ void setup(CLI::App& app) {
   auto a = std::make_shared<EvalArgs>();
   auto* sub = app.add_subcommand("eval", "Evaluate models as in the paper's Tables 1-2 (report.md + report.json)");
   sub->add_option("--model", a->model, "Model folder (MDM or PCMDM, told apart by past_frames)")->required();
-  sub->add_option("--model-mdm", a->model_mdm, "A second model folder, so MDM and PCMDM rows come from their own networks");
+  sub->add_option("--model-mdm", a->model_mdm,
+                  "A second model folder, so MDM and PCMDM rows come from their own networks");
   sub->add_option("--evaluator", a->evaluator, "Evaluator folder from `pcmdm train-evaluator`")->required();
   sub->add_option("--data", a->data, "Prepared data set (.pcd); its evaluation split is used")->required();
   sub->add_option("--samplers", a->samplers,

@@ -42,8 +42,7 @@ void run_generate(const GenerateArgs& a) {
   install_interrupt_handler();
   GenerationOptions options = a.options;
   options.on_notice = [](const std::string& notice) { std::fprintf(stderr, "%s\n", notice.c_str()); };
-  Progress progress("generate (" + options.sampler + ", " + std::to_string(options.steps) + " steps)", 1000,
-                    !a.quiet);
+  Progress progress("generate (" + options.sampler + ", " + std::to_string(options.steps) + " steps)", 1000, !a.quiet);
   options.sampler_options.on_step = [&](int done, int total) {
     if (interrupted()) fail_input("generate", "interrupted; nothing was written");
     progress.update(done * int64_t(1000) / total);
@@ -53,8 +52,8 @@ void run_generate(const GenerateArgs& a) {
   write_generation(a.out, g, options);
   if (a.render) render_generation_outputs(a.out);
   if (!a.quiet) {
-    std::printf("wrote %s: %d frames (%.1f s at %.0f fps), %zu segments, %d joints\n", a.out.c_str(),
-                g.motion.n_frames, g.motion.n_frames / g.fps, g.fps, g.prompts.size(), g.motion.n_joints);
+    std::printf("wrote %s: %d frames (%.1f s at %.0f fps), %zu segments, %d joints\n", a.out.c_str(), g.motion.n_frames,
+                g.motion.n_frames / g.fps, g.fps, g.prompts.size(), g.motion.n_joints);
   }
 }
 
@@ -66,17 +65,20 @@ void setup(CLI::App& app) {
                   "A prompt and its length, \"walk forward:3\" (repeatable, in order); longer than the model's "
                   "trained segments (up to 3600 s) is generated as consecutive windows of the same text");
   sub->add_option("--prompts", a->prompts_file, "JSON file: [{\"text\": \"walk forward\", \"seconds\": 3}, ...]");
-  sub->add_option("--sampler", a->options.sampler, joined_names(sampler_catalogue(), "|"))
-      ->capture_default_str();
-  sub->add_option("--steps", a->options.steps, "Diffusion steps: 1000 (the full chain) or fewer (respaced; 20 scored best on the shipped model, docs/PERFORMANCE.md)")
+  sub->add_option("--sampler", a->options.sampler, joined_names(sampler_catalogue(), "|"))->capture_default_str();
+  sub->add_option("--steps", a->options.steps,
+                  "Diffusion steps: 1000 (the full chain) or fewer (respaced; 20 scored best on the shipped model, "
+                  "docs/PERFORMANCE.md)")
       ->capture_default_str();
   sub->add_flag("--ddim", a->options.ddim, "DDIM steps on the respaced chain instead of ancestral sampling");
   sub->add_option("--guidance", a->options.guidance_scale, "Classifier-free guidance scale s (Eq. 5)")
       ->capture_default_str();
   sub->add_option("--transition-frames", a->options.sampler_options.transition_frames,
-                  "L_Tr, frames shared by adjacent windows (compositional)")->capture_default_str();
+                  "L_Tr, frames shared by adjacent windows (compositional)")
+      ->capture_default_str();
   sub->add_option("--inpaint-frames", a->options.sampler_options.inpaint_frames,
-                  "k, frames inpainted from the previous segment (inpainting)")->capture_default_str();
+                  "k, frames inpainted from the previous segment (inpainting)")
+      ->capture_default_str();
   sub->add_flag("--sequential-windows", a->options.sampler_options.sequential_windows,
                 "Compositional + PCMDM: each window sees this step's prediction of the previous one "
                 "(the authors' order; N forward calls per step instead of one)");
@@ -86,7 +88,8 @@ void setup(CLI::App& app) {
   sub->add_option("--seed", a->options.seed, "Random seed")->capture_default_str();
   sub->add_option("--device", a->device, "cpu or cuda")->capture_default_str();
   sub->add_option("--out", a->out, "Output folder")->required();
-  sub->add_flag("--render", a->render, "Also write motion.png (overview + frame strip), motion.gif, and motion.mp4 when ffmpeg is installed");
+  sub->add_flag("--render", a->render,
+                "Also write motion.png (overview + frame strip), motion.gif, and motion.mp4 when ffmpeg is installed");
   sub->add_flag("--quiet", a->quiet, "No progress output");
   sub->callback([a] { run_generate(*a); });
 }

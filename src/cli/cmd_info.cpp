@@ -26,8 +26,9 @@ void run_info(const InfoArgs& a) {
 void setup(CLI::App& app) {
   auto a = std::make_shared<InfoArgs>();
   auto* sub = app.add_subcommand(
-      "info", "Print the model card: architecture, text encoder and the actions and styles it knows, segment "
-              "lengths, fps, skeleton, training, licence");
+      "info",
+      "Print the model card: architecture, text encoder and the actions and styles it knows, segment "
+      "lengths, fps, skeleton, training, licence");
   sub->add_option("--model", a->model, "Model folder (model.json + model.safetensors) or checkpoint")->required();
   sub->add_flag("--json", a->json, "The card as JSON (what the viewer shows)");
   sub->callback([a] { run_info(*a); });

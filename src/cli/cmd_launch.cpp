@@ -97,8 +97,8 @@ void run_launch(const LaunchArgs& a) {
     const int cores = int(std::max(1u, std::thread::hardware_concurrency()));
     env_base.push_back("PCMDM_THREADS=" + std::to_string(std::max(1, cores / a.nproc)));
   }
-  std::fprintf(stderr, "pcmdm launch: %d ranks here (%d..%d of %d), rendezvous %s:%d\n", a.nproc,
-               a.node_rank * a.nproc, a.node_rank * a.nproc + a.nproc - 1, world, a.master_addr.c_str(), port);
+  std::fprintf(stderr, "pcmdm launch: %d ranks here (%d..%d of %d), rendezvous %s:%d\n", a.nproc, a.node_rank * a.nproc,
+               a.node_rank * a.nproc + a.nproc - 1, world, a.master_addr.c_str(), port);
 
   struct sigaction sa {};
   sa.sa_handler = on_signal;
@@ -160,8 +160,7 @@ void run_launch(const LaunchArgs& a) {
         exit_code = code;
         kill_at = clock::now() + std::chrono::milliseconds(int64_t(a.grace * 1000));
         if (running() > 0 && forwarded == 0)  // not after a Ctrl-C: then all stop with 130
-          std::fprintf(stderr,
-                       "pcmdm launch: rank %d (pid %d) %s %d; the other ranks stop (killed after %g s)\n",
+          std::fprintf(stderr, "pcmdm launch: rank %d (pid %d) %s %d; the other ranks stop (killed after %g s)\n",
                        it->rank, int(pid), WIFEXITED(status) ? "exited with code" : "was killed by signal",
                        WIFEXITED(status) ? code : WTERMSIG(status), a.grace);
       }

@@ -34,7 +34,8 @@ void run_prepare(PrepareArgs& a) {
   std::vector<Dataset> parts;
   for (size_t k = 0; k < a.roots.size(); ++k) {
     std::unique_ptr<Progress> progress;
-    const std::string label = "prepare " + a.dataset +
+    const std::string label =
+        "prepare " + a.dataset +
         (a.roots.size() > 1 ? " (root " + std::to_string(k + 1) + "/" + std::to_string(a.roots.size()) + ")" : "");
     a.options.progress = [&](int64_t done, int64_t total) {
       if (interrupted()) fail_input("prepare", "interrupted; nothing was written");
@@ -51,7 +52,8 @@ void run_prepare(PrepareArgs& a) {
   const size_t shown = std::min<size_t>(ds.warnings.size(), 20);
   for (size_t i = 0; i < shown; ++i) std::fprintf(stderr, "warning: %s\n", ds.warnings[i].c_str());
   if (ds.warnings.size() > shown)
-    std::fprintf(stderr, "warning: ... and %zu more (all are listed in the .pcd metadata)\n", ds.warnings.size() - shown);
+    std::fprintf(stderr, "warning: ... and %zu more (all are listed in the .pcd metadata)\n",
+                 ds.warnings.size() - shown);
   std::printf("%s", format_summary(ds).c_str());
   std::printf("wrote %s in %.1f s\n", a.out.c_str(), seconds);
 }

@@ -35,8 +35,8 @@ void run_render(const RenderArgs& a) {
       std::printf("wrote %s\n", a.out.c_str());
       return;
     }
-    print_report(render::render_side_by_side_outputs(a.out_dir.empty() ? "." : a.out_dir, "side_by_side", left,
-                                                     right, opt));
+    print_report(
+        render::render_side_by_side_outputs(a.out_dir.empty() ? "." : a.out_dir, "side_by_side", left, right, opt));
     return;
   }
   const std::string& input = a.inputs[0];
@@ -52,10 +52,10 @@ void run_render(const RenderArgs& a) {
 
 void setup(CLI::App& app) {
   auto a = std::make_shared<RenderArgs>();
-  auto* sub = app.add_subcommand(
-      "render",
-      "Draw a motion: motion.png (overview + frame strip), motion.gif, motion.mp4 (with ffmpeg); "
-      "two motions are drawn side by side");
+  auto* sub =
+      app.add_subcommand("render",
+                         "Draw a motion: motion.png (overview + frame strip), motion.gif, motion.mp4 (with ffmpeg); "
+                         "two motions are drawn side by side");
   sub->add_option("input", a->inputs,
                   "An OUT_DIR of 'pcmdm generate', a joints.npy (T x J x 3, metres, Y-up) or a .bvh file; "
                   "give two to draw them side by side (side_by_side.png, .gif, .mp4)")

@@ -59,8 +59,7 @@ void setup(CLI::App& app) {
   auto* sub = app.add_subcommand("serve", "Serve the HTTP API and the web viewer (streamed prompts, BVH export)");
   sub->add_option("--model", a->model, "Model folder (model.json + model.safetensors) or checkpoint")->required();
   sub->add_option("--port", a->options.port, "TCP port (0 = any free port)")->capture_default_str();
-  sub->add_option("--host", a->options.host, "Address to listen on (0.0.0.0 = every interface)")
-      ->capture_default_str();
+  sub->add_option("--host", a->options.host, "Address to listen on (0.0.0.0 = every interface)")->capture_default_str();
   sub->add_option("--web-root", a->web_root, "Folder of the viewer's built files (default: found next to the binary)");
   sub->add_option("--device", a->device, "cpu or cuda")->capture_default_str();
   auto& l = a->options.limits;

@@ -64,8 +64,7 @@ RunConfig apply_flags(RunConfig c, const TrainArgs& a) {
 
 // The config of the run already in `dir`: run.json, else the newest checkpoint that verifies.
 RunConfig stored_run_config(const std::string& dir) {
-  if (file_exists(dir + "/run.json"))
-    return RunConfig::from_json(read_json_file(dir + "/run.json"), dir + "/run.json");
+  if (file_exists(dir + "/run.json")) return RunConfig::from_json(read_json_file(dir + "/run.json"), dir + "/run.json");
   for (const std::string& path : list_checkpoints(dir)) {
     try {
       return checkpoint_config(read_checkpoint(path), path);
@@ -146,16 +145,16 @@ RunConfig agree_on_config(const TrainArgs& a, const Dataset& dataset, DataParall
 std::string describe(const RunConfig& c) {
   const DenoiserConfig& d = c.denoiser;
   char s[256];
-  std::snprintf(
-      s, sizeof s, "%s: latent %d, %d layers, %d heads, FF %d, h = %d; batch %d, lr %g, history %s, %s",
-      d.past_frames > 0 ? "PCMDM" : "MDM", d.latent_dim, d.num_layers, d.num_heads, d.ff_dim, d.past_frames,
-      c.train.batch_size, c.train.lr, history_name(c.train.history), samples_name(c.train.samples));
+  std::snprintf(s, sizeof s, "%s: latent %d, %d layers, %d heads, FF %d, h = %d; batch %d, lr %g, history %s, %s",
+                d.past_frames > 0 ? "PCMDM" : "MDM", d.latent_dim, d.num_layers, d.num_heads, d.ff_dim, d.past_frames,
+                c.train.batch_size, c.train.lr, history_name(c.train.history), samples_name(c.train.samples));
   std::string out = s;
   const TrainOptions& t = c.train;
   char extra[256];
-  std::snprintf(extra, sizeof extra, "; ema %g, warm-up %lld, %s lr, geometric %g/%g/%g, min-SNR %g, history swap/drop %g/%g",
-                t.ema_decay, static_cast<long long>(t.warmup_steps), t.lr_schedule.c_str(), t.lambda_pos, t.lambda_vel,
-                t.lambda_fc, t.min_snr_gamma, t.history_swap_prob, t.history_drop_prob);
+  std::snprintf(extra, sizeof extra,
+                "; ema %g, warm-up %lld, %s lr, geometric %g/%g/%g, min-SNR %g, history swap/drop %g/%g", t.ema_decay,
+                static_cast<long long>(t.warmup_steps), t.lr_schedule.c_str(), t.lambda_pos, t.lambda_vel, t.lambda_fc,
+                t.min_snr_gamma, t.history_swap_prob, t.history_drop_prob);
   return out + extra;
 }
 
@@ -185,8 +184,8 @@ void run_train(const TrainArgs& a) {
     trainer->start();
   say("pcmdm train: " + describe(config) + "; " + std::to_string(config.train.steps) + " steps on " +
       (device.is_cuda() ? "cuda" : "cpu (" + threads + ")") +
-      (group ? "; data-parallel, " + std::to_string(group->world_size()) + " ranks (" + group->describe() +
-                   "), " + std::to_string(config.train.batch_size / group->world_size()) + " samples each"
+      (group ? "; data-parallel, " + std::to_string(group->world_size()) + " ranks (" + group->describe() + "), " +
+                   std::to_string(config.train.batch_size / group->world_size()) + " samples each"
              : std::string()));
 
   install_interrupt_handler();
@@ -199,8 +198,8 @@ void run_train(const TrainArgs& a) {
   callbacks.on_step = [&](const LossRecord& r, double steps_per_second) {
     smoothed = smoothed < 0 ? r.loss : 0.98 * smoothed + 0.02 * r.loss;
     char extra[128];
-    std::snprintf(extra, sizeof extra, "step %lld loss %.4f (avg %.4f) %.2f steps/s",
-                  static_cast<long long>(r.step), r.loss, smoothed, steps_per_second);
+    std::snprintf(extra, sizeof extra, "step %lld loss %.4f (avg %.4f) %.2f steps/s", static_cast<long long>(r.step),
+                  r.loss, smoothed, steps_per_second);
     progress.update(r.step - first, extra);
   };
   const TrainResult result = trainer->run(callbacks);
@@ -209,8 +208,7 @@ void run_train(const TrainArgs& a) {
   char line[160];
   std::snprintf(line, sizeof line, "loss (mean of the last steps) %.4f", result.recent_loss);
   progress.finish(line);
-  say(result.message + "; model in " + a.out + " (model.json, model.safetensors), loss curve " + a.out +
-      "/loss.png");
+  say(result.message + "; model in " + a.out + " (model.json, model.safetensors), loss curve " + a.out + "/loss.png");
   if (result.status == TrainResult::Status::Interrupted) std::exit(130);
 }
 
@@ -220,29 +218,26 @@ void setup(CLI::App& app) {
   auto& o = a->opts;
   sub->add_option("--data", a->data, "Prepared data set (.pcd, from pcmdm prepare)")->required();
   sub->add_option("--out", a->out, "Run folder: checkpoints, loss.csv, loss.png and the model")->required();
-  o["--config"] = sub->add_option(
-      "--config", a->config_file,
-      "JSON: DenoiserConfig keys (configs/*.json) or {\"denoiser\", \"text_encoder\", \"train\"}");
+  o["--config"] =
+      sub->add_option("--config", a->config_file,
+                      "JSON: DenoiserConfig keys (configs/*.json) or {\"denoiser\", \"text_encoder\", \"train\"}");
   o["--arch"] = sub->add_option("--arch", a->arch, "pcmdm (past-conditioned) or mdm (past_frames = 0)")
                     ->check(CLI::IsMember({"mdm", "pcmdm"}));
   o["--steps"] = sub->add_option("--steps", a->steps, "Total optimiser steps of the run (default 100000)");
   o["--batch"] = sub->add_option("--batch", a->batch, "Batch size in samples (default 32)");
   o["--lr"] = sub->add_option("--lr", a->lr, "AdamW learning rate (default 1e-4)");
   o["--weight-decay"] = sub->add_option("--weight-decay", a->weight_decay, "AdamW weight decay (default 0)");
-  o["--grad-clip"] =
-      sub->add_option("--grad-clip", a->grad_clip, "Clip the gradient's global norm (default 0 = off)");
+  o["--grad-clip"] = sub->add_option("--grad-clip", a->grad_clip, "Clip the gradient's global norm (default 0 = off)");
   o["--text-drop"] =
       sub->add_option("--text-drop", a->text_drop, "Probability of training without text (CFG, default 0.1)");
   o["--history"] = sub->add_option("--history", a->history,
                                    "Past frames of segment 2 from the model's prediction "
                                    "of segment 1 (model, default) or the ground truth (gt)");
-  o["--samples"] =
-      sub->add_option("--samples", a->samples, "Train on pairs (default), single clips, or both");
-  o["--save-every"] =
-      sub->add_option("--save-every", a->save_every, "Checkpoint every N steps (default 1000)");
+  o["--samples"] = sub->add_option("--samples", a->samples, "Train on pairs (default), single clips, or both");
+  o["--save-every"] = sub->add_option("--save-every", a->save_every, "Checkpoint every N steps (default 1000)");
   o["--seed"] = sub->add_option("--seed", a->seed, "Random seed (default 0)");
-  o["--ema"] = sub->add_option("--ema", a->ema,
-                               "Decay of the weights' moving average, saved as the model (e.g. 0.999; default 0 = off)");
+  o["--ema"] = sub->add_option(
+      "--ema", a->ema, "Decay of the weights' moving average, saved as the model (e.g. 0.999; default 0 = off)");
   o["--val-every"] = sub->add_option("--val-every", a->val_every,
                                      "Validation measures every N steps into val.csv / val.png (default 0 = off)");
   sub->add_option("--device", a->device, "cpu or cuda")->capture_default_str();
@@ -257,8 +252,8 @@ void setup(CLI::App& app) {
   o["--master-addr"] = sub->add_option("--master-addr", a->master_addr,
                                        "Data-parallel: host of rank 0's rendezvous store (else $MASTER_ADDR, "
                                        "else 127.0.0.1)");
-  o["--master-port"] = sub->add_option("--master-port", a->master_port,
-                                       "Data-parallel: its TCP port (else $MASTER_PORT, else 29500)");
+  o["--master-port"] =
+      sub->add_option("--master-port", a->master_port, "Data-parallel: its TCP port (else $MASTER_PORT, else 29500)");
   sub->add_option("--dist-timeout", a->dist_timeout,
                   "Data-parallel: seconds to wait for the other ranks (rendezvous, each collective)")
       ->capture_default_str();

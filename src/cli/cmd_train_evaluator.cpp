@@ -10,6 +10,7 @@
 #include "eval/evaluator_training.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
+#include "util/json_file.h"
 #include "util/interrupt.h"
 #include "util/progress.h"
 
@@ -26,9 +27,11 @@ void print_retrieval(const nlohmann::json& r) {
   for (const char* set : {"pairs", "clips"}) {
     if (!r.contains(set)) continue;
     const auto& s = r[set];
-    std::printf("test retrieval (%s, %d samples, pools of 32): R@1 %.3f  R@2 %.3f  R@3 %.3f  (chance with 32 distinct texts: %.3f / %.3f)\n",
-                set, s["count"].get<int>(), s["top1"].get<double>(), s["top2"].get<double>(),
-                s["top3"].get<double>(), 1.0 / 32, 3.0 / 32);
+    std::printf(
+        "test retrieval (%s, %d samples, pools of 32): R@1 %.3f  R@2 %.3f  R@3 %.3f  (chance with 32 distinct texts: "
+        "%.3f / %.3f)\n",
+        set, s["count"].get<int>(), s["top1"].get<double>(), s["top2"].get<double>(), s["top3"].get<double>(), 1.0 / 32,
+        3.0 / 32);
   }
 }
 
@@ -37,12 +40,7 @@ void run(TrainEvaluatorArgs a) {
   a.options.device = parse_device(a.device);
   a.options.config = MotionClipConfig::preset(a.size, "--size");
   if (!a.config_file.empty()) {
-    nlohmann::json j;
-    try {
-      j = nlohmann::json::parse(read_file(a.config_file));
-    } catch (const nlohmann::json::exception& e) {  // also out_of_range: "1e999"
-      fail_input(a.config_file, std::string("not valid JSON: ") + e.what());
-    }
+    nlohmann::json j = read_json_file(a.config_file);
     if (!j.contains("preset")) j["preset"] = a.size;
     a.options.config = MotionClipConfig::from_json(j, a.config_file);
   }

@@ -77,7 +77,8 @@ bool is_pose_label(const std::string& proc_label) {
 
 bool is_transition_label(const std::string& proc_label) { return normalise_label(proc_label) == "transition"; }
 
-std::vector<BabelSequence> parse_babel_json(const std::string& text, const std::string& where, BabelParseReport* report) {
+std::vector<BabelSequence> parse_babel_json(const std::string& text, const std::string& where,
+                                            BabelParseReport* report) {
   json root;
   try {
     root = json::parse(text);
@@ -118,12 +119,13 @@ std::vector<BabelSequence> parse_babel_json(const std::string& text, const std::
         BabelLabel b;
         if (ok) {
           b.proc_label = trimmed(l["proc_label"].get<std::string>());
-          if (l.contains("raw_label") && l["raw_label"].is_string()) b.raw_label = trimmed(l["raw_label"].get<std::string>());
+          if (l.contains("raw_label") && l["raw_label"].is_string())
+            b.raw_label = trimmed(l["raw_label"].get<std::string>());
           b.start_t = l["start_t"].get<double>();
           b.end_t = l["end_t"].get<double>();
         }
-        if (!ok || b.proc_label.empty() || !std::isfinite(b.start_t) || !std::isfinite(b.end_t) || b.end_t <= b.start_t ||
-            b.start_t < 0 || b.end_t > 1e6) {
+        if (!ok || b.proc_label.empty() || !std::isfinite(b.start_t) || !std::isfinite(b.end_t) ||
+            b.end_t <= b.start_t || b.start_t < 0 || b.end_t > 1e6) {
           skip("sequence " + s.id + ": label " + std::to_string(k) + " is malformed");
           continue;
         }
@@ -154,8 +156,9 @@ BabelPlan plan_babel_sequence(const std::vector<BabelLabel>& labels, double fps,
     iv.order = int(k);
     segs.push_back(std::move(iv));
   }
-  std::sort(segs.begin(), segs.end(),
-            [](const Interval& a, const Interval& b) { return std::tie(a.first, a.end, a.order) < std::tie(b.first, b.end, b.order); });
+  std::sort(segs.begin(), segs.end(), [](const Interval& a, const Interval& b) {
+    return std::tie(a.first, a.end, a.order) < std::tie(b.first, b.end, b.order);
+  });
 
   BabelPlan plan;
   for (const Interval& s : segs)

@@ -22,10 +22,10 @@ struct BabelLabel {
 };
 
 struct BabelSequence {
-  std::string id;       // the key in the JSON map
-  std::string feat_p;   // AMASS .npz path, relative to the BABEL root
-  double duration = 0;  // "dur", seconds
-  bool has_frame_labels = false;  // frame_ann is not null
+  std::string id;                  // the key in the JSON map
+  std::string feat_p;              // AMASS .npz path, relative to the BABEL root
+  double duration = 0;             // "dur", seconds
+  bool has_frame_labels = false;   // frame_ann is not null
   std::vector<BabelLabel> labels;  // frame_ann.labels
 };
 

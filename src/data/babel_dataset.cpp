@@ -34,8 +34,10 @@ std::string resolve_feat_p(const fs::path& root, const std::string& feat_p) {
 }
 
 void add_warning(Dataset& ds, const std::string& w, int& dropped) {
-  if (ds.warnings.size() < 1000) ds.warnings.push_back(w);
-  else ++dropped;
+  if (ds.warnings.size() < 1000)
+    ds.warnings.push_back(w);
+  else
+    ++dropped;
 }
 
 }  // namespace
@@ -64,8 +66,10 @@ Dataset prepare_babel(const std::string& root, const PrepareOptions& opt) {
     if (!fs::exists(p, ec)) continue;
     BabelParseReport report;
     for (BabelSequence& s : parse_babel_json(read_file(p.string()), p.string(), &report)) {
-      if (s.has_frame_labels) entries.push_back({std::move(s), split});
-      else ++without_frame_labels;
+      if (s.has_frame_labels)
+        entries.push_back({std::move(s), split});
+      else
+        ++without_frame_labels;
     }
     for (const std::string& w : report.skipped) add_warning(ds, "skipped: " + w, dropped);
   }
@@ -87,11 +91,12 @@ Dataset prepare_babel(const std::string& root, const PrepareOptions& opt) {
       ds.sources.push_back({e.seq.id, e.split, m.n_frames});
       for (const BabelSpan& s : plan.segments)
         for (const Window& w : clip_windows(s.n_frames, ds.min_len, ds.max_len))
-          ds.clips.push_back(make_sample(ds.skeleton, m, s.first + w.first, {{w.n_frames, s.texts}},
-                                         ds.feature_options, e.seq.id, e.split));
+          ds.clips.push_back(make_sample(ds.skeleton, m, s.first + w.first, {{w.n_frames, s.texts}}, ds.feature_options,
+                                         e.seq.id, e.split));
       for (const BabelPair& p : plan.pairs)
-        ds.pairs.push_back(make_sample(ds.skeleton, m, p.a.first, {{p.a.n_frames, p.a.texts}, {p.b.n_frames, p.b.texts}},
-                                       ds.feature_options, e.seq.id, e.split));
+        ds.pairs.push_back(make_sample(ds.skeleton, m, p.a.first,
+                                       {{p.a.n_frames, p.a.texts}, {p.b.n_frames, p.b.texts}}, ds.feature_options,
+                                       e.seq.id, e.split));
     } catch (const Error& err) {
       if (err.kind() != ErrorKind::BadInput) throw;
       add_warning(ds, std::string("skipped: ") + err.what(), dropped);

@@ -71,8 +71,10 @@ bool read_clip_labels(const fs::path& json_path, const std::vector<std::string>&
     const auto& s = j.at("style");
     if (!c.is_number_integer() || !s.is_number_integer()) throw std::runtime_error("content/style must be integers");
     const int64_t ci = c.get<int64_t>(), si = s.get<int64_t>();
-    if (ci < 0 || size_t(ci) >= contents.size()) throw std::runtime_error("content " + std::to_string(ci) + " has no label");
-    if (si < 0 || size_t(si) >= styles.size()) throw std::runtime_error("style " + std::to_string(si) + " has no label");
+    if (ci < 0 || size_t(ci) >= contents.size())
+      throw std::runtime_error("content " + std::to_string(ci) + " has no label");
+    if (si < 0 || size_t(si) >= styles.size())
+      throw std::runtime_error("style " + std::to_string(si) + " has no label");
     clip.content = contents[size_t(ci)];
     clip.style = styles[size_t(si)];
     return true;
@@ -105,8 +107,10 @@ Dataset prepare_bandai(const std::string& root, const PrepareOptions& opt) {
     for (const fs::path& f : files) {
       BandaiClip c{f.stem().string(), f, "", ""};
       std::string why;
-      if (read_clip_labels(fs::path(f).replace_extension(".json"), contents, styles, c, why)) clips.push_back(c);
-      else ds.warnings.push_back(c.stem + ": skipped: " + why);
+      if (read_clip_labels(fs::path(f).replace_extension(".json"), contents, styles, c, why))
+        clips.push_back(c);
+      else
+        ds.warnings.push_back(c.stem + ": skipped: " + why);
     }
   }
   check_input(!clips.empty(), root, "no usable Bandai clips (.bvh with .json labels)");

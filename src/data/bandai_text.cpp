@@ -9,8 +9,8 @@ namespace {
 
 struct Action {
   const char* label;
-  const char* imperative;     // "wave the left hand"
-  const char* third_person;   // "waves the left hand"
+  const char* imperative;    // "wave the left hand"
+  const char* third_person;  // "waves the left hand"
 };
 
 // Content labels of Bandai ds1 and ds2 (cfg/content_label.txt without the "dataset-N_" prefix).
@@ -87,9 +87,12 @@ std::string conjugate(const std::string& phrase) {
     const size_t n = std::strlen(s);
     return verb.size() >= n && verb.compare(verb.size() - n, n, s) == 0;
   };
-  if (ends("s") || ends("sh") || ends("ch") || ends("x") || ends("z") || ends("o")) verb += "es";
-  else if (verb.size() > 1 && ends("y") && !std::strchr("aeiou", verb[verb.size() - 2])) verb = verb.substr(0, verb.size() - 1) + "ies";
-  else verb += "s";
+  if (ends("s") || ends("sh") || ends("ch") || ends("x") || ends("z") || ends("o"))
+    verb += "es";
+  else if (verb.size() > 1 && ends("y") && !std::strchr("aeiou", verb[verb.size() - 2]))
+    verb = verb.substr(0, verb.size() - 1) + "ies";
+  else
+    verb += "s";
   return verb + rest;
 }
 

@@ -11,9 +11,12 @@ namespace pcmdm {
 
 const char* split_name(Split s) {
   switch (s) {
-    case Split::Train: return "train";
-    case Split::Val: return "val";
-    case Split::Test: return "test";
+    case Split::Train:
+      return "train";
+    case Split::Val:
+      return "val";
+    case Split::Test:
+      return "test";
   }
   return "?";
 }

@@ -13,7 +13,7 @@
 namespace pcmdm {
 
 enum class Split { Train, Val, Test };
-const char* split_name(Split s);              // "train", "val", "test"
+const char* split_name(Split s);  // "train", "val", "test"
 Split parse_split(const std::string& name, const std::string& where);
 
 struct Segment {
@@ -46,7 +46,7 @@ struct Dataset {
   double fps = 30.0;
   Skeleton skeleton;
   FeatureOptions feature_options;
-  int dim = 0;      // 3 + 6J
+  int dim = 0;       // 3 + 6J
   int min_len = 15;  // every segment of every sample has min_len..max_len frames
   int max_len = 90;
   Split eval_split = Split::Test;  // what evaluation reports on (BABEL: val, its public split)

@@ -35,9 +35,12 @@ void put(std::string& out, T v) {
 
 const char* heading_name(HeadingMode h) {
   switch (h) {
-    case HeadingMode::Reference: return "reference";
-    case HeadingMode::Robust: return "robust";
-    case HeadingMode::None: return "none";
+    case HeadingMode::Reference:
+      return "reference";
+    case HeadingMode::Robust:
+      return "robust";
+    case HeadingMode::None:
+      return "none";
   }
   return "?";
 }
@@ -51,9 +54,12 @@ json skeleton_json(const Skeleton& sk) {
     ends.push_back(vec3(sk.end_sites[j]));
     has_end.push_back(bool(sk.has_end_site[j]));
   }
-  return {{"names", sk.names},         {"parents", sk.parents},
-          {"offsets", offsets},        {"end_sites", ends},
-          {"has_end_site", has_end},   {"up_axis", sk.up_axis},
+  return {{"names", sk.names},
+          {"parents", sk.parents},
+          {"offsets", offsets},
+          {"end_sites", ends},
+          {"has_end_site", has_end},
+          {"up_axis", sk.up_axis},
           {"metres_per_unit", sk.metres_per_unit}};
 }
 
@@ -85,7 +91,8 @@ class Reader {
   int64_t integer(const json& v, const std::string& path, int64_t lo, int64_t hi) const {
     if (!v.is_number_integer()) fail(path, "expected an integer");
     const int64_t i = v.get<int64_t>();
-    if (i < lo || i > hi) fail(path, std::to_string(i) + " is outside " + std::to_string(lo) + ".." + std::to_string(hi));
+    if (i < lo || i > hi)
+      fail(path, std::to_string(i) + " is outside " + std::to_string(lo) + ".." + std::to_string(hi));
     return i;
   }
   std::string string(const json& v, const std::string& path) const {
@@ -142,10 +149,14 @@ Skeleton read_skeleton(const Reader& r, const json& j) {
 FeatureOptions read_feature_options(const Reader& r, const json& j) {
   FeatureOptions o;
   const std::string h = r.string(r.at(j, "heading", "feature_options"), "feature_options.heading");
-  if (h == "reference") o.heading = HeadingMode::Reference;
-  else if (h == "robust") o.heading = HeadingMode::Robust;
-  else if (h == "none") o.heading = HeadingMode::None;
-  else r.fail("feature_options.heading", "unknown heading '" + h + "'");
+  if (h == "reference")
+    o.heading = HeadingMode::Reference;
+  else if (h == "robust")
+    o.heading = HeadingMode::Robust;
+  else if (h == "none")
+    o.heading = HeadingMode::None;
+  else
+    r.fail("feature_options.heading", "unknown heading '" + h + "'");
   o.add_quarter_turn = r.boolean(r.at(j, "add_quarter_turn", "feature_options"), "feature_options.add_quarter_turn");
   return o;
 }
@@ -160,7 +171,8 @@ std::vector<Sample> read_samples(const Reader& r, const json& list, const std::s
     Sample s;
     s.source = r.string(r.at(j, "source", path), path + ".source");
     s.split = parse_split(r.string(r.at(j, "split", path), path + ".split"), r.where() + ": " + path);
-    s.first_frame = static_cast<int>(r.integer(r.at(j, "first_frame", path), path + ".first_frame", 0, kMaxFramesPerSample * 100));
+    s.first_frame =
+        static_cast<int>(r.integer(r.at(j, "first_frame", path), path + ".first_frame", 0, kMaxFramesPerSample * 100));
     const json& segs = r.array(r.at(j, "segments", path), path + ".segments", n_segments);
     int64_t total = 0;
     for (size_t k = 0; k < segs.size(); ++k) {
@@ -202,8 +214,9 @@ std::string serialize_dataset(const Dataset& ds) {
       {"min_len", ds.min_len},
       {"max_len", ds.max_len},
       {"eval_split", split_name(ds.eval_split)},
-      {"feature_options", {{"heading", heading_name(ds.feature_options.heading)},
-                           {"add_quarter_turn", ds.feature_options.add_quarter_turn}}},
+      {"feature_options",
+       {{"heading", heading_name(ds.feature_options.heading)},
+        {"add_quarter_turn", ds.feature_options.add_quarter_turn}}},
       {"skeleton", skeleton_json(ds.skeleton)},
       {"clips", clips},
       {"pairs", pairs},
@@ -285,7 +298,8 @@ Dataset dataset_from_metadata(const json& meta, const std::string& where) {
   ds.feature_options = read_feature_options(r, r.at(meta, "feature_options", "meta"));
   ds.dim = static_cast<int>(r.integer(r.at(meta, "dim", "meta"), "dim", 1, 3 + 6 * kMaxJoints));
   if (ds.dim != feature_dim(ds.skeleton.n_joints()))
-    r.fail("dim", std::to_string(ds.dim) + " does not match 3 + 6 x " + std::to_string(ds.skeleton.n_joints()) + " joints");
+    r.fail("dim",
+           std::to_string(ds.dim) + " does not match 3 + 6 x " + std::to_string(ds.skeleton.n_joints()) + " joints");
   ds.min_len = static_cast<int>(r.integer(r.at(meta, "min_len", "meta"), "min_len", 1, kMaxFramesPerSample));
   ds.max_len = static_cast<int>(r.integer(r.at(meta, "max_len", "meta"), "max_len", ds.min_len, kMaxFramesPerSample));
   ds.eval_split = parse_split(r.string(r.at(meta, "eval_split", "meta"), "eval_split"), where);
@@ -294,9 +308,10 @@ Dataset dataset_from_metadata(const json& meta, const std::string& where) {
   const json& sources = r.array(r.at(meta, "sources", "meta"), "sources");
   for (size_t i = 0; i < sources.size(); ++i) {
     const std::string p = "sources[" + std::to_string(i) + "]";
-    ds.sources.push_back({r.string(r.at(sources[i], "name", p), p + ".name"),
-                          parse_split(r.string(r.at(sources[i], "split", p), p + ".split"), where),
-                          static_cast<int>(r.integer(r.at(sources[i], "n_frames", p), p + ".n_frames", 0, kMaxFramesPerSample * 100))});
+    ds.sources.push_back(
+        {r.string(r.at(sources[i], "name", p), p + ".name"),
+         parse_split(r.string(r.at(sources[i], "split", p), p + ".split"), where),
+         static_cast<int>(r.integer(r.at(sources[i], "n_frames", p), p + ".n_frames", 0, kMaxFramesPerSample * 100))});
   }
   ds.warnings = r.strings(r.at(meta, "warnings", "meta"), "warnings");
   return ds;
@@ -336,8 +351,9 @@ Dataset read_dataset(ByteReader& in, const std::string& where) {
               "float count " + std::to_string(n_floats) + " does not match the samples' frames (" +
                   std::to_string(expected) + ")");
   const uint64_t remaining = size - (kHeaderBytes + json_size + 8);
-  check_input(remaining / 4 >= n_floats, where,
-              "truncated: expected " + std::to_string(n_floats * 4) + " bytes of features, found " + std::to_string(remaining));
+  check_input(
+      remaining / 4 >= n_floats, where,
+      "truncated: expected " + std::to_string(n_floats * 4) + " bytes of features, found " + std::to_string(remaining));
   check_input(remaining == n_floats * 4, where, "trailing bytes after the features");
 
   auto take = [&](std::vector<float>& v, size_t n, const std::string& what) {

@@ -30,8 +30,8 @@ Dataset merge_datasets(std::vector<Dataset> parts, const std::vector<std::string
     check_input(p.name == out.name, where, "is a " + p.name + " data set, the first root a " + out.name + " one");
     check_input(p.skeleton.names == out.skeleton.names && p.skeleton.parents == out.skeleton.parents, where,
                 "its skeleton differs from the first root's (" + roots[0] + ")");
-    check_input(p.fps == out.fps && p.min_len == out.min_len && p.max_len == out.max_len && p.dim == out.dim,
-                where, "frame rate or segment lengths differ from the first root's");
+    check_input(p.fps == out.fps && p.min_len == out.min_len && p.max_len == out.max_len && p.dim == out.dim, where,
+                "frame rate or segment lengths differ from the first root's");
     for (const Source& s : p.sources)
       check_input(names.insert(s.name).second, where,
                   "source '" + s.name + "' is also in an earlier root (the same take twice?)");
@@ -51,7 +51,8 @@ void add_single_action_source(Dataset& ds, const Motion& motion, const std::stri
                               const std::vector<std::string>& texts) {
   ds.sources.push_back({name, split, motion.n_frames});
   for (const Window& w : clip_windows(motion.n_frames, ds.min_len, ds.max_len))
-    ds.clips.push_back(make_sample(ds.skeleton, motion, w.first, {{w.n_frames, texts}}, ds.feature_options, name, split));
+    ds.clips.push_back(
+        make_sample(ds.skeleton, motion, w.first, {{w.n_frames, texts}}, ds.feature_options, name, split));
   for (const PairCut& c : pair_cuts(motion.n_frames, ds.min_len, ds.max_len, stable_hash(name)))
     ds.pairs.push_back(
         make_sample(ds.skeleton, motion, c.first, {{c.n1, texts}, {c.n2, texts}}, ds.feature_options, name, split));

@@ -17,9 +17,9 @@ struct PrepareOptions {
   double fps = 30.0;  // everything is resampled to this rate
   int min_len = 15;   // frames per segment
   int max_len = 90;
-  int limit = 0;  // > 0: only about this many sources, spread evenly over the sorted list (quick looks, tests)
+  int limit = 0;       // > 0: only about this many sources, spread evenly over the sorted list (quick looks, tests)
   std::string labels;  // bvh: a TSV of "<stem>\t<text>" lines (else <stem>.txt beside each file)
-  double bvh_metres_per_unit = 0.01;  // bvh: the files' unit (centimetres by default)
+  double bvh_metres_per_unit = 0.01;                          // bvh: the files' unit (centimetres by default)
   std::function<void(int64_t done, int64_t total)> progress;  // called after each source
 };
 

@@ -83,7 +83,8 @@ std::vector<Split> assign_splits(const std::vector<SplitItem>& items) {
   std::map<std::string, std::vector<size_t>> groups, pooled;
   for (size_t i = 0; i < items.size(); ++i) groups[items[i].key].push_back(i);
   for (auto& [key, group] : groups) {
-    if (group.size() >= 5) split_group(group);
+    if (group.size() >= 5)
+      split_group(group);
     else
       for (size_t i : group) pooled[items[i].fallback_key].push_back(i);
   }

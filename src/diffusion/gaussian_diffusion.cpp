@@ -35,8 +35,8 @@ GaussianDiffusion::GaussianDiffusion(Schedule schedule, torch::Device device)
   timestep_map_ = torch::tensor(schedule_.timestep_map, torch::kInt64).to(device_);
 }
 
-GaussianDiffusion GaussianDiffusion::cosine(int num_timesteps, int sampling_steps,
-                                            torch::Device device, bool ddim_spacing) {
+GaussianDiffusion GaussianDiffusion::cosine(int num_timesteps, int sampling_steps, torch::Device device,
+                                            bool ddim_spacing) {
   check_input(sampling_steps >= 1 && sampling_steps <= num_timesteps, "sampling steps",
               std::to_string(sampling_steps) + " is outside 1.." + std::to_string(num_timesteps));
   // As the authors' create_gaussian_diffusion: always a SpacedDiffusion, even over all T steps.
@@ -47,8 +47,7 @@ GaussianDiffusion GaussianDiffusion::cosine(int num_timesteps, int sampling_step
 
 void GaussianDiffusion::check_step(int64_t t) const {
   if (t < 0 || t >= num_timesteps())
-    fail_internal("diffusion step " + std::to_string(t) + " outside 0.." +
-                  std::to_string(num_timesteps() - 1));
+    fail_internal("diffusion step " + std::to_string(t) + " outside 0.." + std::to_string(num_timesteps() - 1));
 }
 
 torch::Tensor GaussianDiffusion::model_timesteps(const torch::Tensor& t) const {
@@ -65,15 +64,14 @@ torch::Tensor GaussianDiffusion::q_sample(const torch::Tensor& x0, const torch::
 }
 
 // mu~_t(x_t, x_0) = coef1_t x_0 + coef2_t x_t (DDPM Eq. 7).
-torch::Tensor GaussianDiffusion::posterior_mean(const torch::Tensor& x_t, const torch::Tensor& x0,
-                                                int64_t t) const {
+torch::Tensor GaussianDiffusion::posterior_mean(const torch::Tensor& x_t, const torch::Tensor& x0, int64_t t) const {
   check_step(t);
   return x0 * schedule_.posterior_mean_coef1[size_t(t)] + x_t * schedule_.posterior_mean_coef2[size_t(t)];
 }
 
 // x_{t-1} = mu~_t + exp(log(beta~_t) / 2) z, with z = 0 at t = 0 (fixed small variance).
-torch::Tensor GaussianDiffusion::sample_posterior(const torch::Tensor& x_t, const torch::Tensor& x0,
-                                                  int64_t t, const torch::Tensor& noise) const {
+torch::Tensor GaussianDiffusion::sample_posterior(const torch::Tensor& x_t, const torch::Tensor& x0, int64_t t,
+                                                  const torch::Tensor& noise) const {
   const torch::Tensor mean = posterior_mean(x_t, x0, t);
   if (t == 0) return mean;
   const torch::Tensor z = noise.defined() ? noise : torch::randn_like(x_t);
@@ -81,8 +79,7 @@ torch::Tensor GaussianDiffusion::sample_posterior(const torch::Tensor& x_t, cons
 }
 
 // eps = (x_t / sqrt(ac_t) - x_0) / sqrt(1 / ac_t - 1), the inverse of q_sample.
-torch::Tensor GaussianDiffusion::eps_from_x0(const torch::Tensor& x_t, const torch::Tensor& x0,
-                                             int64_t t) const {
+torch::Tensor GaussianDiffusion::eps_from_x0(const torch::Tensor& x_t, const torch::Tensor& x0, int64_t t) const {
   check_step(t);
   const double ac = schedule_.alphas_cumprod[size_t(t)];
   return (x_t * std::sqrt(1.0 / ac) - x0) / std::sqrt(1.0 / ac - 1.0);
@@ -90,8 +87,8 @@ torch::Tensor GaussianDiffusion::eps_from_x0(const torch::Tensor& x_t, const tor
 
 // DDIM (Song et al., Eq. 12): x_{t-1} = sqrt(ac_prev) x_0 + sqrt(1 - ac_prev - sigma^2) eps + sigma z,
 // sigma = eta sqrt((1 - ac_prev) / (1 - ac_t)) sqrt(1 - ac_t / ac_prev).
-torch::Tensor GaussianDiffusion::ddim_step(const torch::Tensor& x_t, const torch::Tensor& x0,
-                                           int64_t t, const torch::Tensor& noise, double eta) const {
+torch::Tensor GaussianDiffusion::ddim_step(const torch::Tensor& x_t, const torch::Tensor& x0, int64_t t,
+                                           const torch::Tensor& noise, double eta) const {
   check_step(t);
   const double ac = schedule_.alphas_cumprod[size_t(t)];
   const double ac_prev = schedule_.alphas_cumprod_prev[size_t(t)];

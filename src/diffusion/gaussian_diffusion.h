@@ -11,8 +11,8 @@
 namespace pcmdm {
 
 struct Schedule {
-  std::vector<double> betas, alphas_cumprod, alphas_cumprod_prev, posterior_variance,
-      posterior_log_variance_clipped, posterior_mean_coef1, posterior_mean_coef2;
+  std::vector<double> betas, alphas_cumprod, alphas_cumprod_prev, posterior_variance, posterior_log_variance_clipped,
+      posterior_mean_coef1, posterior_mean_coef2;
   std::vector<int64_t> timestep_map;  // step index -> timestep of the original T-step process
   int num_timesteps() const { return static_cast<int>(betas.size()); }
 };
@@ -49,8 +49,8 @@ class GaussianDiffusion {
   torch::Tensor sample_posterior(const torch::Tensor& x_t, const torch::Tensor& x0, int64_t t,
                                  const torch::Tensor& noise) const;
   // One DDIM step (eta = 0 deterministic); noise as in sample_posterior, unused when eta = 0.
-  torch::Tensor ddim_step(const torch::Tensor& x_t, const torch::Tensor& x0, int64_t t,
-                          const torch::Tensor& noise, double eta = 0.0) const;
+  torch::Tensor ddim_step(const torch::Tensor& x_t, const torch::Tensor& x0, int64_t t, const torch::Tensor& noise,
+                          double eta = 0.0) const;
   torch::Tensor eps_from_x0(const torch::Tensor& x_t, const torch::Tensor& x0, int64_t t) const;
 
  private:

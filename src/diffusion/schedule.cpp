@@ -48,9 +48,8 @@ std::vector<int64_t> ddim_timesteps(int num_timesteps, const std::string& spec) 
       return steps;
     }
   }
-  fail_input("timestep respacing \"" + spec + "\"",
-             "no integer stride gives " + std::to_string(counts[0]) + " of " +
-                 std::to_string(num_timesteps) + " steps");
+  fail_input("timestep respacing \"" + spec + "\"", "no integer stride gives " + std::to_string(counts[0]) + " of " +
+                                                        std::to_string(num_timesteps) + " steps");
 }
 
 }  // namespace
@@ -105,9 +104,9 @@ std::vector<int64_t> space_timesteps(int num_timesteps, const std::string& spec)
   int start = 0;
   for (int i = 0; i < sections; ++i) {
     const int size = size_per + (i < extra ? 1 : 0);
-    check_input(size >= counts[size_t(i)], "timestep respacing \"" + spec + "\"",
-                "cannot take " + std::to_string(counts[size_t(i)]) + " steps from a section of " +
-                    std::to_string(size));
+    check_input(
+        size >= counts[size_t(i)], "timestep respacing \"" + spec + "\"",
+        "cannot take " + std::to_string(counts[size_t(i)]) + " steps from a section of " + std::to_string(size));
     const double stride = counts[size_t(i)] <= 1 ? 1.0 : double(size - 1) / (counts[size_t(i)] - 1);
     double cur = 0.0;
     for (int k = 0; k < counts[size_t(i)]; ++k) {

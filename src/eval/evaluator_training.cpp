@@ -9,6 +9,7 @@
 #include "eval/metrics.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
+#include "util/json_file.h"
 
 namespace pcmdm {
 namespace {
@@ -33,7 +34,9 @@ torch::Tensor normalised_features(const Sample& s, const MotionClipEvaluator& ev
   return (f - torch::tensor(ev.mean).view({1, D})) / torch::tensor(ev.std).view({1, D});
 }
 
-uint64_t step_seed(uint64_t seed, int step) { return seed * 0x9E3779B97F4A7C15ull + uint64_t(step) * 0xBF58476D1CE4E5B9ull + 1; }
+uint64_t step_seed(uint64_t seed, int step) {
+  return seed * 0x9E3779B97F4A7C15ull + uint64_t(step) * 0xBF58476D1CE4E5B9ull + 1;
+}
 
 }  // namespace
 
@@ -76,7 +79,7 @@ EvaluatorTrainer::EvaluatorTrainer(const Dataset& data, std::string out_dir, Eva
     check_input(file_exists(state_path), out_dir_, "nothing to resume (no train_state.json)");
     evaluator_ = MotionClipEvaluator::load(out_dir_, options_.device);
     check_input(evaluator_.feature_dim() == data_.dim, out_dir_, "the evaluator was trained on other features");
-    const nlohmann::json state = nlohmann::json::parse(read_file(state_path));
+    const nlohmann::json state = read_json_file(state_path);
     step_ = state.at("step");
     options_.seed = state.value("seed", options_.seed);
     std::istringstream log(file_exists(out_dir_ + "/loss.tsv") ? read_file(out_dir_ + "/loss.tsv") : "");

@@ -41,7 +41,7 @@ class EvaluatorTrainer {
   EvaluatorTrainer(const Dataset& data, std::string out_dir, EvaluatorTrainingOptions options, bool resume);
   ~EvaluatorTrainer();
 
-  double step();          // one optimisation step; returns its loss
+  double step();           // one optimisation step; returns its loss
   void save_checkpoint();  // evaluator, optimizer, state and loss log, atomically each
   int steps_done() const { return step_; }
   int total_steps() const { return options_.steps; }

@@ -150,7 +150,8 @@ static void check_boundaries(const JointTrack& track, const std::vector<int>& fi
 std::vector<double> transition_distances(const JointTrack& track, const std::vector<int>& first_frames) {
   check_boundaries(track, first_frames);
   std::vector<double> d;
-  for (size_t i = 1; i < first_frames.size(); ++i) d.push_back(pose_distance(track, first_frames[i] - 1, first_frames[i]));
+  for (size_t i = 1; i < first_frames.size(); ++i)
+    d.push_back(pose_distance(track, first_frames[i] - 1, first_frames[i]));
   return d;
 }
 
@@ -265,7 +266,8 @@ FootSkating foot_skating(const JointTrack& track, const std::vector<int>& feet, 
 }
 
 double mean_root_speed(const JointTrack& track, double fps, int first, int count) {
-  if (first < 0 || count < 0 || first + count > track.n_frames) fail_internal("mean_root_speed: frames outside the track");
+  if (first < 0 || count < 0 || first + count > track.n_frames)
+    fail_internal("mean_root_speed: frames outside the track");
   if (count < 2) return 0.0;
   double sum = 0;
   for (int t = first; t + 1 < first + count; ++t) {

@@ -8,24 +8,15 @@
 
 #include "io/safetensors.h"
 #include "text/safetensors_torch.h"
+#include "text/sinusoidal_positions.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
+#include "util/json_file.h"
 
 namespace pcmdm {
 namespace {
 
 constexpr const char* kFormat = "pcmdm-evaluator-1";
-
-// PE(i, 2k) = sin(i / 10000^(2k/d)), PE(i, 2k+1) = cos(i / 10000^(2k/d)).
-torch::Tensor sinusoidal_positions(int64_t length, int64_t d) {
-  torch::Tensor pos = torch::arange(length, torch::kDouble).unsqueeze(1);
-  torch::Tensor freq = torch::exp(torch::arange(0, d, 2, torch::kDouble) * (-std::log(10000.0) / double(d)));
-  torch::Tensor pe = torch::zeros({length, d}, torch::kDouble);
-  using torch::indexing::Slice;
-  pe.index_put_({Slice(), Slice(0, d, 2)}, torch::sin(pos * freq));
-  pe.index_put_({Slice(), Slice(1, d, 2)}, torch::cos(pos * freq));
-  return pe.to(torch::kFloat);
-}
 
 int positive(const nlohmann::json& j, const char* key, int fallback, const std::string& where) {
   if (!j.contains(key)) return fallback;
@@ -75,12 +66,13 @@ nlohmann::json MotionClipConfig::to_json() const {
 
 MotionClipConfig MotionClipConfig::from_json(const nlohmann::json& j, const std::string& where) {
   check_input(j.is_object(), where, "evaluator config must be a JSON object");
-  static const std::set<std::string> known = {"feature_dim", "latent_dim", "num_heads",  "ff_dim",
-                                              "num_layers",  "dropout",    "embed_dim",  "max_frames",
+  static const std::set<std::string> known = {"feature_dim", "latent_dim", "num_heads", "ff_dim",
+                                              "num_layers",  "dropout",    "embed_dim", "max_frames",
                                               "temperature", "text",       "preset"};
   for (const auto& [key, value] : j.items())
     check_input(known.count(key) || key.rfind('_', 0) == 0, where, "unknown evaluator config key \"" + key + "\"");
-  MotionClipConfig c = j.contains("preset") && j["preset"].is_string() ? preset(j["preset"].get<std::string>(), where) : small();
+  MotionClipConfig c =
+      j.contains("preset") && j["preset"].is_string() ? preset(j["preset"].get<std::string>(), where) : small();
   c.feature_dim = positive(j, "feature_dim", c.feature_dim, where);
   c.latent_dim = positive(j, "latent_dim", c.latent_dim, where);
   c.num_heads = positive(j, "num_heads", c.num_heads, where);
@@ -232,14 +224,10 @@ void MotionClipEvaluator::save(const std::string& dir) const {
 
 MotionClipEvaluator MotionClipEvaluator::load(const std::string& dir, torch::Device device) {
   const std::string json_path = dir + "/evaluator.json", weights_path = dir + "/evaluator.safetensors";
-  check_input(file_exists(json_path), dir, "not an evaluator folder (no evaluator.json; train one with "
-                                           "`pcmdm train-evaluator`)");
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(read_file(json_path));
-  } catch (const nlohmann::json::exception& e) {  // also out_of_range: "1e999"
-    fail_input(json_path, std::string("not valid JSON: ") + e.what());
-  }
+  check_input(file_exists(json_path), dir,
+              "not an evaluator folder (no evaluator.json; train one with "
+              "`pcmdm train-evaluator`)");
+  nlohmann::json j = read_json_file(json_path);
   MotionClipEvaluator ev;
   try {
     check_input(j.value("format", "") == kFormat, json_path, "not a pcmdm evaluator (format)");

@@ -25,8 +25,8 @@ struct MotionClipConfig {
   int ff_dim = 256;
   int num_layers = 2;
   double dropout = 0.1;
-  int embed_dim = 128;    // the shared space
-  int max_frames = 200;   // longest motion (a pair of two segments) the positions cover
+  int embed_dim = 128;   // the shared space
+  int max_frames = 200;  // longest motion (a pair of two segments) the positions cover
   double temperature = 0.1;
   BuiltinTextEncoderConfig text;  // text.dim is forced to embed_dim
 
@@ -58,7 +58,7 @@ class MotionClipImpl : public torch::nn::Module {
   MotionClipImpl(const MotionClipConfig& config, WordTokenizer tokenizer);
 
   torch::Tensor encode_motion(const torch::Tensor& features, const torch::Tensor& frame_mask);  // unit rows
-  torch::Tensor encode_text(const std::vector<std::string>& texts);                              // unit rows
+  torch::Tensor encode_text(const std::vector<std::string>& texts);                             // unit rows
   // Symmetric InfoNCE on cosine similarities / temperature. Rows with the same `keys` entry are
   // all positives of each other (a batch may hold the same instruction twice).
   torch::Tensor contrastive_loss(const torch::Tensor& motion_emb, const torch::Tensor& text_emb,
@@ -81,8 +81,8 @@ struct MotionClipEvaluator {
   MotionClip net{nullptr};
   std::vector<float> mean, std;  // its own feature normalisation (train split)
   double fps = 30.0;
-  std::string dataset;          // name of the data it was trained on
-  nlohmann::json provenance;    // steps, final loss, seed, ...
+  std::string dataset;            // name of the data it was trained on
+  nlohmann::json provenance;      // steps, final loss, seed, ...
   nlohmann::json test_retrieval;  // R-precision on the test split, filled at the end of training
 
   static MotionClipEvaluator load(const std::string& dir, torch::Device device);

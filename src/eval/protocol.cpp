@@ -18,7 +18,7 @@ namespace {
 struct StreamItem {
   std::vector<Prompt> prompts;
   std::vector<int> n_frames;
-  std::string text;           // "text_1, text_2": what the stream is scored against
+  std::string text;               // "text_1, text_2": what the stream is scored against
   const Sample* real = nullptr;   // pairs: the real pair; mixed: the first clip
   const Sample* real2 = nullptr;  // mixed: the second clip
 };
@@ -86,8 +86,7 @@ std::vector<size_t> draw(size_t n, int count, std::mt19937_64& rng) {
 
 class Evaluation {
  public:
-  Evaluation(MotionClipEvaluator& ev, const Dataset& data, const std::vector<EvalMethod>& methods,
-             const EvalOptions& o)
+  Evaluation(MotionClipEvaluator& ev, const Dataset& data, const std::vector<EvalMethod>& methods, const EvalOptions& o)
       : ev_(ev), data_(data), methods_(methods), o_(o) {
     window_ = std::min(o.jerk_window, 2 * data.min_len);
     check_input(window_ >= 4, "--jerk-window", "must be at least 4 frames");
@@ -316,7 +315,9 @@ class Evaluation {
     return n;
   }
 
-  MotionTrack track_of(const Sample& s) { return motion_track(data_.skeleton, data_.fps, as_double(s.features), data_.dim); }
+  MotionTrack track_of(const Sample& s) {
+    return motion_track(data_.skeleton, data_.fps, as_double(s.features), data_.dim);
+  }
 
   nlohmann::json setup_json() const {
     nlohmann::json methods = nlohmann::json::array();
@@ -342,7 +343,8 @@ class Evaluation {
             {"jerk_window", window_},
             {"gt_mean_jerk", gt_mean_jerk_},
             {"foot_joints", foot_names()},
-            {"evaluator", {{"dataset", ev_.dataset}, {"provenance", ev_.provenance}, {"test_retrieval", ev_.test_retrieval}}},
+            {"evaluator",
+             {{"dataset", ev_.dataset}, {"provenance", ev_.provenance}, {"test_retrieval", ev_.test_retrieval}}},
             {"methods", methods}};
   }
 
@@ -369,8 +371,9 @@ std::vector<EvalMethod> paper_methods(MotionModel* mdm, MotionModel* pcmdm, cons
     return variants.empty() || std::find(variants.begin(), variants.end(), v) != variants.end();
   };
   std::vector<EvalMethod> out;
-  for (auto [model, name, own_row] : {std::tuple<MotionModel*, std::string, TableRow>{mdm, "MDM", TableRow::MdmBase},
-                                      std::tuple<MotionModel*, std::string, TableRow>{pcmdm, "PCMDM", TableRow::PcmdmBase}}) {
+  for (auto [model, name, own_row] :
+       {std::tuple<MotionModel*, std::string, TableRow>{mdm, "MDM", TableRow::MdmBase},
+        std::tuple<MotionModel*, std::string, TableRow>{pcmdm, "PCMDM", TableRow::PcmdmBase}}) {
     if (!model) continue;
     for (const SamplerInfo& s : sampler_catalogue())
       if (s.table_row == own_row && wanted("base")) out.push_back({name, model, s.name});

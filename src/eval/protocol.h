@@ -44,9 +44,9 @@ struct EvalOptions {
   SamplerOptions sampler_options;
   uint64_t seed = 0;
   bool pairs_stream = true, mixed_stream = true;
-  int pool_size = 32;         // R-precision pools
+  int pool_size = 32;  // R-precision pools
   int diversity_pairs = 300;
-  int jerk_window = 30;       // frames around each transition (FlowMDM: 30 on BABEL); capped at 2 min_len
+  int jerk_window = 30;  // frames around each transition (FlowMDM: 30 on BABEL); capped at 2 min_len
   // Progress: streams generated so far, of all to generate.
   std::function<void(int64_t done, int64_t total, const std::string& what)> on_progress;
 };
@@ -59,7 +59,7 @@ struct EvalRow {
 };
 
 struct StreamResult {
-  std::string stream;  // "pairs" | "mixed"
+  std::string stream;         // "pairs" | "mixed"
   std::vector<EvalRow> rows;  // "Real" first
   int candidates = 0;         // test samples the streams are drawn from
 };

@@ -53,7 +53,8 @@ std::string speed_table(const StreamResult& s) {
 }
 
 std::string stream_title(const std::string& stream) {
-  return stream == "pairs" ? "Stream (a): test pairs cut from one clip" : "Stream (b): mixed streams of two different test prompts";
+  return stream == "pairs" ? "Stream (a): test pairs cut from one clip"
+                           : "Stream (b): mixed streams of two different test prompts";
 }
 
 }  // namespace
@@ -63,8 +64,9 @@ std::string report_markdown(const EvalReport& report) {
   std::string out = "# pcmdm evaluation (paper Tables 1-2)\n\n";
   out += "Data `" + s.value("dataset", std::string()) + "`, split `" + s.value("eval_split", std::string()) + "`; " +
          std::to_string(s.value("reps", 0)) + " repetitions of " + std::to_string(s.value("samples", 0)) +
-         " streams; " + std::to_string(s.value("steps", 0)) + " diffusion steps" + (s.value("ddim", false) ? " (DDIM)" : "") +
-         ", guidance " + std::to_string(s.value("guidance", 0.0)).substr(0, 4) + ", seed " +
+         " streams; " + std::to_string(s.value("steps", 0)) + " diffusion steps" +
+         (s.value("ddim", false) ? " (DDIM)" : "") + ", guidance " +
+         std::to_string(s.value("guidance", 0.0)).substr(0, 4) + ", seed " +
          std::to_string(s.value("seed", uint64_t(0))) + ". Values: mean ± 95% interval over repetitions " +
          "(1.96 std / sqrt(reps)). Definitions: docs/EVALUATION.md.\n";
   for (const StreamResult& st : report.streams) {
@@ -84,8 +86,9 @@ std::string report_markdown(const EvalReport& report) {
                       {"mm_dist", "MultimodalDist ↓"},
                       {"diversity", "Diversity →"}});
     if (mixed)
-      out += "\nReal row: single test clips against their own texts (no real motion exists for two different "
-             "prompts); FID of each generated segment against the real test clips.\n";
+      out +=
+          "\nReal row: single test clips against their own texts (no real motion exists for two different "
+          "prompts); FID of each generated segment against the real test clips.\n";
     out += "\n### Table 2\n\n";
     out += table(st, {{"td_aligned", "Transition Dist w/ align. ↓"},
                       {"td", "Transition Dist w/out align. ↓"},
@@ -98,13 +101,16 @@ std::string report_markdown(const EvalReport& report) {
                   s.value("jerk_window", 0), s.value("gt_mean_jerk", 0.0));
     out += buf;
     out += "\n### Plausibility inside segments\n\n";
-    out += table(st, {{"seg_jerk", "Jerk (mean) ↓"}, {"seg_jerk_peak", "Jerk (peak) ↓"}, {"skating", "Foot skating ratio ↓"}});
+    out += table(
+        st, {{"seg_jerk", "Jerk (mean) ↓"}, {"seg_jerk_peak", "Jerk (peak) ↓"}, {"skating", "Foot skating ratio ↓"}});
     std::string feet;
-    for (const auto& f : s.value("foot_joints", nlohmann::json::array())) feet += (feet.empty() ? "" : ", ") + f.get<std::string>();
-    out += "\nJerk per frame^3 inside each segment (FlowMDM's curve: L1 over x, y, z, maximum over joints), mean and "
-           "peak per segment, averaged over segments. Foot skating: the share of foot-joint frames within 5 cm of the "
-           "floor (the 2nd percentile of the clip's foot heights) that move faster than 0.5 m/s; foot joints: " +
-           feet + ".\n";
+    for (const auto& f : s.value("foot_joints", nlohmann::json::array()))
+      feet += (feet.empty() ? "" : ", ") + f.get<std::string>();
+    out +=
+        "\nJerk per frame^3 inside each segment (FlowMDM's curve: L1 over x, y, z, maximum over joints), mean and "
+        "peak per segment, averaged over segments. Foot skating: the share of foot-joint frames within 5 cm of the "
+        "floor (the 2nd percentile of the clip's foot heights) that move faster than 0.5 m/s; foot joints: " +
+        feet + ".\n";
     const std::string speeds = speed_table(st);
     if (!speeds.empty()) out += "\n### Mean root speed per action (m/s)\n\n" + speeds;
   }

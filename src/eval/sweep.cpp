@@ -123,8 +123,7 @@ SweepSpec parse_sweep(const std::string& text, const std::string& where) {
     } catch (const std::exception&) {
       used = 0;
     }
-    check_input(used == item.size() && !item.empty() && std::isfinite(v), where,
-                "'" + item + "' is not a number");
+    check_input(used == item.size() && !item.empty() && std::isfinite(v), where, "'" + item + "' is not a number");
     if (spec.knob == "guidance") {
       check_input(v >= 0 && v <= 20, where, "guidance values must lie in [0, 20], got " + item);
     } else {
@@ -150,9 +149,12 @@ std::vector<std::string> sweep_variants(const SweepSpec& spec, const std::vector
 
 EvalOptions sweep_point_options(const EvalOptions& base, const std::string& knob, double value) {
   EvalOptions o = base;
-  if (knob == "inpaint-frames") o.sampler_options.inpaint_frames = int(value);
-  else if (knob == "transition-frames") o.sampler_options.transition_frames = int(value);
-  else o.guidance_scale = value;
+  if (knob == "inpaint-frames")
+    o.sampler_options.inpaint_frames = int(value);
+  else if (knob == "transition-frames")
+    o.sampler_options.transition_frames = int(value);
+  else
+    o.guidance_scale = value;
   return o;
 }
 
@@ -180,7 +182,8 @@ std::string sweep_markdown(const SweepResult& sweep) {
     const nlohmann::json& s = sweep.points.front().report.setup;
     out += "Data `" + s.value("dataset", std::string()) + "`; " + std::to_string(s.value("reps", 0)) +
            " repetitions of " + std::to_string(s.value("samples", 0)) + " streams per value, " +
-           std::to_string(s.value("steps", 0)) + " diffusion steps, seed " + std::to_string(s.value("seed", uint64_t(0))) +
+           std::to_string(s.value("steps", 0)) + " diffusion steps, seed " +
+           std::to_string(s.value("seed", uint64_t(0))) +
            " (the same streams and noise at every value). Mean ± 95% interval over repetitions.\n";
   }
   for (const std::string& stream : stream_names(sweep)) {
@@ -211,7 +214,8 @@ std::string sweep_markdown(const SweepResult& sweep) {
 nlohmann::json sweep_json(const SweepResult& sweep) {
   nlohmann::json points = nlohmann::json::array();
   for (const SweepPoint& p : sweep.points) points.push_back({{"value", p.value}, {"report", report_json(p.report)}});
-  return {{"format", "pcmdm-eval-sweep-1"}, {"knob", sweep.spec.knob}, {"values", sweep.spec.values}, {"points", points}};
+  return {
+      {"format", "pcmdm-eval-sweep-1"}, {"knob", sweep.spec.knob}, {"values", sweep.spec.values}, {"points", points}};
 }
 
 std::vector<std::string> write_sweep(const std::string& dir, const SweepResult& sweep) {
@@ -222,8 +226,8 @@ std::vector<std::string> write_sweep(const std::string& dir, const SweepResult& 
   std::vector<std::string> pngs;
   for (const std::string& stream : stream_names(sweep)) {
     render::Image figure = sweep_figure(sweep, stream);
-    const std::string title = "Sweep of " + knob_symbol(sweep.spec.knob) + ", stream " + stream +
-                              " (mean and 95% interval; dashed: Real)";
+    const std::string title =
+        "Sweep of " + knob_symbol(sweep.spec.knob) + ", stream " + stream + " (mean and 95% interval; dashed: Real)";
     render::draw_text(figure, 16, 10, title, 18, {40, 44, 52}, true);
     pngs.push_back(dir + "/sweep_" + sweep.spec.knob + "_" + stream + ".png");
     render::write_png(pngs.back(), figure);

@@ -10,9 +10,9 @@
 namespace pcmdm {
 
 struct MotionFormat {
-  std::string file;          // "motion.bvh"
-  std::string name;          // "bvh": serve's ?format= / "format"
-  std::string content_type;  // for HTTP downloads
+  std::string file;                                    // "motion.bvh"
+  std::string name;                                    // "bvh": serve's ?format= / "format"
+  std::string content_type;                            // for HTTP downloads
   std::string (*format)(const DecodedMotion& motion);  // the file's bytes
 };
 

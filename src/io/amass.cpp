@@ -43,13 +43,12 @@ double frame_rate(const std::map<std::string, NpyArray>& arrays, const std::stri
 
 }  // namespace
 
-AmassMotion parse_amass(const std::map<std::string, NpyArray>& arrays, const std::string& where,
-                        double target_fps) {
+AmassMotion parse_amass(const std::map<std::string, NpyArray>& arrays, const std::string& where, double target_fps) {
   const NpyArray& poses = require(arrays, where, "poses");
   const NpyArray& trans = require(arrays, where, "trans");
-  check_input(poses.shape.size() == 2 && poses.shape[0] > 0 && poses.shape[1] >= 3 * kBodyJoints &&
-                  poses.shape[1] % 3 == 0,
-              where, "'poses' has shape " + shape_text(poses.shape) + ", expected (T, 66 or more axis-angle values)");
+  check_input(
+      poses.shape.size() == 2 && poses.shape[0] > 0 && poses.shape[1] >= 3 * kBodyJoints && poses.shape[1] % 3 == 0,
+      where, "'poses' has shape " + shape_text(poses.shape) + ", expected (T, 66 or more axis-angle values)");
   const int64_t frames = poses.shape[0];
   check_input(trans.shape == std::vector<int64_t>{frames, 3}, where,
               "'trans' has shape " + shape_text(trans.shape) + ", expected (" + std::to_string(frames) + ", 3)");

@@ -12,8 +12,8 @@
 namespace pcmdm {
 
 struct AmassMotion {
-  Skeleton skeleton;  // Skeleton::smpl_neutral()
-  Motion motion;      // local rotations of the 22 body joints, root position = trans (metres, Z up)
+  Skeleton skeleton;      // Skeleton::smpl_neutral()
+  Motion motion;          // local rotations of the 22 body joints, root position = trans (metres, Z up)
   double source_fps = 0;  // the file's frame rate
 };
 

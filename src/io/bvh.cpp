@@ -89,8 +89,8 @@ class Scanner {
     if (text_[pos_] == '{' || text_[pos_] == '}') {
       advance_in_line();
     } else {
-      while (pos_ < text_.size() && !is_space(text_[pos_]) && !is_newline(text_[pos_]) &&
-             text_[pos_] != '{' && text_[pos_] != '}') {
+      while (pos_ < text_.size() && !is_space(text_[pos_]) && !is_newline(text_[pos_]) && text_[pos_] != '{' &&
+             text_[pos_] != '}') {
         advance_in_line();
         if (pos_ - start > kMaxTokenLength) fail(line_, "token longer than 1024 characters");
       }
@@ -153,7 +153,8 @@ bool parse_double(std::string_view s, double& out) {
 
 double number_token(Scanner& sc, const Token& t, const char* what) {
   double v = 0;
-  if (!parse_double(t.text, v)) sc.fail(t.line, std::string("expected a number for ") + what + ", found " + quoted(t.text));
+  if (!parse_double(t.text, v))
+    sc.fail(t.line, std::string("expected a number for ") + what + ", found " + quoted(t.text));
   if (!std::isfinite(v)) sc.fail(t.line, std::string(what) + " is not finite: " + quoted(t.text));
   return v;
 }
@@ -166,10 +167,8 @@ Vec3 parse_offset(Scanner& sc) {
 
 Channel parse_channel_name(Scanner& sc, const Token& t) {
   const std::string n = lower(t.text);
-  if (n.size() == 9 && n.substr(1) == "position" && n[0] >= 'x' && n[0] <= 'z')
-    return {false, n[0] - 'x'};
-  if (n.size() == 9 && n.substr(1) == "rotation" && n[0] >= 'x' && n[0] <= 'z')
-    return {true, n[0] - 'x'};
+  if (n.size() == 9 && n.substr(1) == "position" && n[0] >= 'x' && n[0] <= 'z') return {false, n[0] - 'x'};
+  if (n.size() == 9 && n.substr(1) == "rotation" && n[0] >= 'x' && n[0] <= 'z') return {true, n[0] - 'x'};
   sc.fail(t.line, "unknown channel " + quoted(t.text) + " (expected [XYZ]position or [XYZ]rotation)");
 }
 
@@ -204,7 +203,8 @@ std::string parse_joint_name(Scanner& sc, const Token& keyword) {
   }
   if (name.empty()) sc.fail(keyword.line, "missing joint name after " + std::string(keyword.text));
   Token brace = sc.expect_token("'{'");
-  if (brace.text != "{") sc.fail(brace.line, "expected '{' after joint " + quoted(name) + ", found " + quoted(brace.text));
+  if (brace.text != "{")
+    sc.fail(brace.line, "expected '{' after joint " + quoted(name) + ", found " + quoted(brace.text));
   return name;
 }
 
@@ -308,7 +308,8 @@ struct MotionHeader {
 MotionHeader parse_motion_header(Scanner& sc) {
   Token motion = sc.expect_token("MOTION");
   if (lower(motion.text) == "root") sc.fail(motion.line, "more than one ROOT is not supported");
-  if (lower(motion.text) != "motion") sc.fail(motion.line, "expected MOTION after the hierarchy, found " + quoted(motion.text));
+  if (lower(motion.text) != "motion")
+    sc.fail(motion.line, "expected MOTION after the hierarchy, found " + quoted(motion.text));
   MotionHeader h;
   Token frames = header_value(sc, {"Frames:"});
   double n = 0;
@@ -361,8 +362,10 @@ void parse_frame_line(Scanner& sc, std::string_view line, int number, size_t exp
     std::string_view tok = line.substr(s, p - s);
     if (++found > expected) continue;  // counted for the message below
     double v = 0;
-    if (!parse_double(tok, v)) sc.fail(number, "value " + std::to_string(out.size() + 1) + " is not a number: " + quoted(tok));
-    if (!std::isfinite(v)) sc.fail(number, "value " + std::to_string(out.size() + 1) + " is not finite: " + quoted(tok));
+    if (!parse_double(tok, v))
+      sc.fail(number, "value " + std::to_string(out.size() + 1) + " is not a number: " + quoted(tok));
+    if (!std::isfinite(v))
+      sc.fail(number, "value " + std::to_string(out.size() + 1) + " is not finite: " + quoted(tok));
     out.push_back(v);
   }
   if (found != expected)
@@ -443,8 +446,8 @@ BvhClip parse_bvh(const std::string& text, const std::string& where, const BvhRe
     fail_input(where, "truncated: Frames declares " + std::to_string(header.frames) + " frames, file has " +
                           std::to_string(frame));
 
-  const bool collapse = ((opt.collapse_static_root && !root_moves) || opt.collapse_moving_root) &&
-                        has_one_child_joint(joints[0], joints);
+  const bool collapse =
+      ((opt.collapse_static_root && !root_moves) || opt.collapse_moving_root) && has_one_child_joint(joints[0], joints);
   const int first = collapse ? 1 : 0;
 
   BvhClip clip;
@@ -533,15 +536,15 @@ std::string format_bvh(const Skeleton& skeleton, const Motion& motion, const std
   for (const std::string& name : skeleton.names)
     check_input(!name.empty() && name.find_first_of("{}\r\n") == std::string::npos && !blank(name), "BVH writer",
                 "joint name " + quoted(name) + " cannot be written to BVH");
-  check_input(motion.rotations.size() == size_t(motion.n_frames) * J &&
-                  motion.root_positions.size() == size_t(motion.n_frames),
-              "BVH writer", "motion arrays do not match its frame and joint counts");
+  check_input(
+      motion.rotations.size() == size_t(motion.n_frames) * J && motion.root_positions.size() == size_t(motion.n_frames),
+      "BVH writer", "motion arrays do not match its frame and joint counts");
   check_input(std::isfinite(motion.fps) && motion.fps > 0, "BVH writer", "fps must be positive");
 
   std::vector<std::vector<int>> children;
   const std::vector<int> order = depth_first_order(skeleton, children);
-  const std::string rot_channels = std::string(1, rotation_order[0]) + "rotation " + rotation_order[1] +
-                                   "rotation " + rotation_order[2] + "rotation";
+  const std::string rot_channels = std::string(1, rotation_order[0]) + "rotation " + rotation_order[1] + "rotation " +
+                                   rotation_order[2] + "rotation";
   std::string out = "HIERARCHY\n";
   // Hierarchy: walk the depth-first order, closing braces when the depth drops.
   std::vector<int> depth(J, 0);

@@ -40,8 +40,7 @@ BvhClip read_bvh(const std::string& path, const BvhReadOptions& opt = {});
 // depth-first order (children in index order), the order a reader gives them back in; the root's
 // OFFSET is written as 0 (its position channels place it); every leaf gets an End Site (its
 // end_sites entry, or 0 0 0).
-std::string format_bvh(const Skeleton& skeleton, const Motion& motion,
-                       const std::string& rotation_order = "ZXY");
+std::string format_bvh(const Skeleton& skeleton, const Motion& motion, const std::string& rotation_order = "ZXY");
 void write_bvh(const std::string& path, const Skeleton& skeleton, const Motion& motion,
                const std::string& rotation_order = "ZXY");  // atomic
 

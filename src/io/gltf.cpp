@@ -26,8 +26,8 @@ constexpr uint32_t kJsonChunk = 0x4E4F534A;  // "JSON"
 constexpr uint32_t kBinChunk = 0x004E4942;   // "BIN\0"
 constexpr int kUnsignedShort = 5123, kUnsignedInt = 5125, kFloat = 5126;
 constexpr int kArrayBuffer = 34962, kElementArrayBuffer = 34963;
-constexpr int kMaxJoints = 65535;      // JOINTS_0 is UNSIGNED_SHORT
-constexpr double kMaxMetres = 1e6;     // the reader's bound on a translation, so sums stay finite
+constexpr int kMaxJoints = 65535;   // JOINTS_0 is UNSIGNED_SHORT
+constexpr double kMaxMetres = 1e6;  // the reader's bound on a translation, so sums stay finite
 constexpr double kMinBoneMetres = 1e-4;
 
 void put_u32(std::string& out, uint32_t v) {
@@ -93,8 +93,8 @@ using ojson = nlohmann::ordered_json;
 class BinBuilder {
  public:
   template <typename T>
-  int accessor(const std::vector<T>& data, int component_type, const char* type, int components,
-               int target = 0, bool bounds = false) {
+  int accessor(const std::vector<T>& data, int component_type, const char* type, int components, int target = 0,
+               bool bounds = false) {
     ojson view = {{"buffer", 0}, {"byteOffset", bin_.size()}, {"byteLength", data.size() * sizeof(T)}};
     if (target) view["target"] = target;
     for (const T& v : data) {
@@ -104,8 +104,10 @@ class BinBuilder {
     }
     pad(bin_, '\0');
     views_.push_back(view);
-    ojson a = {{"bufferView", views_.size() - 1}, {"componentType", component_type},
-               {"count", data.size() / components}, {"type", type}};
+    ojson a = {{"bufferView", views_.size() - 1},
+               {"componentType", component_type},
+               {"count", data.size() / components},
+               {"type", type}};
     if (bounds) {  // exact float bounds of the data, as the validator compares them
       ojson lo = ojson::array(), hi = ojson::array();
       for (int c = 0; c < components; ++c) {
@@ -182,9 +184,9 @@ void check_writable(const Skeleton& skeleton, const Motion& motion) {
   check_input(motion.n_joints == J, w,
               "motion has " + std::to_string(motion.n_joints) + " joints, skeleton " + std::to_string(J));
   check_input(motion.n_frames >= 1, w, "motion has no frames");
-  check_input(motion.rotations.size() == size_t(motion.n_frames) * J &&
-                  motion.root_positions.size() == size_t(motion.n_frames),
-              w, "motion arrays do not match its frame and joint counts");
+  check_input(
+      motion.rotations.size() == size_t(motion.n_frames) * J && motion.root_positions.size() == size_t(motion.n_frames),
+      w, "motion arrays do not match its frame and joint counts");
   check_input(std::isfinite(motion.fps) && motion.fps > 0, w, "fps must be positive");
   auto finite = [](const auto& values) {
     return std::all_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); });
@@ -232,8 +234,8 @@ std::string format_glb(const Skeleton& skeleton, const Motion& motion) {
   for (int j = 0; j < J; ++j)
     ibm.insert(ibm.end(), {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, float(-global[j][0]), float(-global[j][1]),
                            float(-global[j][2]), 1});
-  ojson skin = {{"name", "Skeleton"}, {"inverseBindMatrices", bin.accessor(ibm, kFloat, "MAT4", 16)},
-                {"joints", ojson::array()}};
+  ojson skin = {
+      {"name", "Skeleton"}, {"inverseBindMatrices", bin.accessor(ibm, kFloat, "MAT4", 16)}, {"joints", ojson::array()}};
   for (int j = 0; j < J; ++j) skin["joints"].push_back(1 + j);
 
   // Animation: frame i at i / fps; per joint its local rotation (xyzw), the root's translation.
@@ -295,15 +297,15 @@ std::string format_glb(const Skeleton& skeleton, const Motion& motion) {
       {"nodes", nodes},
       {"skins", ojson::array({skin})},
       {"animations", ojson::array({{{"name", "motion"}, {"samplers", samplers}, {"channels", channels}}})},
-      {"meshes", ojson::array({{{"name", "Body"},
-                                {"primitives", ojson::array({{{"attributes", attributes},
-                                                              {"indices", indices},
-                                                              {"material", 0}}})}}})},
-      {"materials", ojson::array({{{"name", "Bone"},
-                                   {"pbrMetallicRoughness",
-                                    {{"baseColorFactor", {0.8, 0.8, 0.8, 1.0}},
-                                     {"metallicFactor", 0.0},
-                                     {"roughnessFactor", 0.7}}}}})},
+      {"meshes",
+       ojson::array(
+           {{{"name", "Body"},
+             {"primitives", ojson::array({{{"attributes", attributes}, {"indices", indices}, {"material", 0}}})}}})},
+      {"materials",
+       ojson::array(
+           {{{"name", "Bone"},
+             {"pbrMetallicRoughness",
+              {{"baseColorFactor", {0.8, 0.8, 0.8, 1.0}}, {"metallicFactor", 0.0}, {"roughnessFactor", 0.7}}}}})},
       {"buffers", ojson::array({{{"byteLength", bin.bin().size()}}})},
       {"bufferViews", bin.views()},
       {"accessors", bin.accessors()},
@@ -367,8 +369,8 @@ class GlbReader {
   }
   const json& element(const json& top, const char* key, int64_t index, const std::string& what) const {
     const json& arr = list(member(top, key, "the file"), std::string("\"") + key + "\"");
-    check(index >= 0 && uint64_t(index) < arr.size(), what + " index " + std::to_string(index) + " is not in \"" +
-                                                           key + "\" (" + std::to_string(arr.size()) + " entries)");
+    check(index >= 0 && uint64_t(index) < arr.size(), what + " index " + std::to_string(index) + " is not in \"" + key +
+                                                          "\" (" + std::to_string(arr.size()) + " entries)");
     const json& e = arr[size_t(index)];
     check(e.is_object(), std::string(key) + "[" + std::to_string(index) + "] must be an object");
     return e;
@@ -403,15 +405,15 @@ class GlbReader {
     check(get_u32(bytes_, 0) == kMagic, "not a GLB file (no \"glTF\" magic)");
     check(get_u32(bytes_, 4) == 2, "GLB version " + std::to_string(get_u32(bytes_, 4)) + ", expected 2");
     check(get_u32(bytes_, 8) == bytes_.size(), "header says " + std::to_string(get_u32(bytes_, 8)) +
-                                                    " bytes, the file has " + std::to_string(bytes_.size()));
+                                                   " bytes, the file has " + std::to_string(bytes_.size()));
     size_t at = 12;
     for (int chunk = 0; at < bytes_.size(); ++chunk) {
       check(bytes_.size() - at >= 8, "chunk " + std::to_string(chunk) + " header is truncated");
       const uint64_t length = get_u32(bytes_, at), type = get_u32(bytes_, at + 4);
       check(length <= bytes_.size() - at - 8, "chunk " + std::to_string(chunk) + " of " + std::to_string(length) +
                                                   " bytes runs past the end of the file");
-      check(length % 4 == 0, "chunk " + std::to_string(chunk) + " length " + std::to_string(length) +
-                                 " is not a multiple of 4");
+      check(length % 4 == 0,
+            "chunk " + std::to_string(chunk) + " length " + std::to_string(length) + " is not a multiple of 4");
       if (chunk == 0) {
         check(type == kJsonChunk, "the first chunk is not JSON");
         json_ = std::string_view(bytes_).substr(at + 8, length);
@@ -461,26 +463,30 @@ class GlbReader {
     check(string_or(a, "type", "", w) == type, w + " type must be " + type);
     auto norm = a.find("normalized");
     check(norm == a.end() || (norm->is_boolean() && !norm->get<bool>()), w + " must not be normalized");
-    const uint64_t count = uint64_t(integer(member(a, "count", w), w + " count", 1, std::numeric_limits<uint32_t>::max()));
+    const uint64_t count =
+        uint64_t(integer(member(a, "count", w), w + " count", 1, std::numeric_limits<uint32_t>::max()));
     const uint64_t offset = uint64_t(integer_or(a, "byteOffset", 0, w, 0, std::numeric_limits<uint32_t>::max()));
-    const int64_t view_index = integer(member(a, "bufferView", w), w + " bufferView", 0, std::numeric_limits<int32_t>::max());
+    const int64_t view_index =
+        integer(member(a, "bufferView", w), w + " bufferView", 0, std::numeric_limits<int32_t>::max());
     const std::string vw = "bufferView " + std::to_string(view_index);
     const json& v = element(doc_, "bufferViews", view_index, w + " bufferView");
     check(integer(member(v, "buffer", vw), vw + " buffer", 0, 0) == 0, vw + " buffer must be 0");
     const uint64_t view_offset = uint64_t(integer_or(v, "byteOffset", 0, vw, 0, std::numeric_limits<uint32_t>::max()));
-    const uint64_t view_length = uint64_t(integer(member(v, "byteLength", vw), vw + " byteLength", 1,
-                                                  std::numeric_limits<uint32_t>::max()));
-    check(view_offset + view_length <= buffer_length_, vw + " (bytes " + std::to_string(view_offset) + ".." +
-                                                           std::to_string(view_offset + view_length) +
-                                                           ") runs past the buffer of " + std::to_string(buffer_length_));
+    const uint64_t view_length =
+        uint64_t(integer(member(v, "byteLength", vw), vw + " byteLength", 1, std::numeric_limits<uint32_t>::max()));
+    check(view_offset + view_length <= buffer_length_,
+          vw + " (bytes " + std::to_string(view_offset) + ".." + std::to_string(view_offset + view_length) +
+              ") runs past the buffer of " + std::to_string(buffer_length_));
     const uint64_t element_size = 4u * components;
     const uint64_t stride = uint64_t(integer_or(v, "byteStride", int64_t(element_size), vw, 4, 252));
     check(stride % 4 == 0 && stride >= element_size, vw + " byteStride " + std::to_string(stride) +
-                                                         " does not fit elements of " + std::to_string(element_size) + " bytes");
+                                                         " does not fit elements of " + std::to_string(element_size) +
+                                                         " bytes");
     check((view_offset + offset) % 4 == 0, w + " is not aligned to 4 bytes");
     // count <= 2^32 and stride <= 252, so this cannot overflow.
-    check(offset + (count - 1) * stride + element_size <= view_length,
-          w + ": " + std::to_string(count) + " elements run past " + vw + " of " + std::to_string(view_length) + " bytes");
+    check(offset + (count - 1) * stride + element_size <= view_length, w + ": " + std::to_string(count) +
+                                                                           " elements run past " + vw + " of " +
+                                                                           std::to_string(view_length) + " bytes");
     // Accessors may alias the same bytes; reading more in all than the BIN chunk holds would let a
     // small file ask for a large result.
     read_bytes_ += count * element_size;
@@ -580,13 +586,14 @@ class GlbReader {
       const int64_t s = integer(member(ch, "sampler", w), w + " sampler", 0, int64_t(samplers.size()) - 1);
       const json& target = member(ch, "target", w);
       check(target.is_object(), w + " target must be an object");
-      const int64_t node = integer(member(target, "node", w + " target"), w + " target node", 0,
-                                   int64_t(joint_of_.size()) - 1);
+      const int64_t node =
+          integer(member(target, "node", w + " target"), w + " target node", 0, int64_t(joint_of_.size()) - 1);
       const int j = joint_of_[node];
       check(j >= 0, w + " animates node " + std::to_string(node) + ", which is not a joint");
       const std::string path = string_or(target, "path", "", w + " target");
       if (path == "rotation") {
-        check(rotation_sampler[j] < 0, w + ": a second rotation channel for joint '" + out.names[j].substr(0, 40) + "'");
+        check(rotation_sampler[j] < 0,
+              w + ": a second rotation channel for joint '" + out.names[j].substr(0, 40) + "'");
         rotation_sampler[j] = s;
       } else if (path == "translation") {
         check(j == 0, w + ": a translation channel on a joint other than the root");
@@ -615,14 +622,16 @@ class GlbReader {
 
     const std::vector<float> times = floats(input, "SCALAR", 1, "animation input");
     for (size_t i = 0; i < times.size(); ++i)
-      check(times[i] >= 0 && (i == 0 || times[i] > times[i - 1]), "animation times must be >= 0 and strictly increasing");
+      check(times[i] >= 0 && (i == 0 || times[i] > times[i - 1]),
+            "animation times must be >= 0 and strictly increasing");
     const size_t F = times.size();
     out.times.assign(times.begin(), times.end());
     out.rotations.resize(F * J);
     for (int j = 0; j < J; ++j) {
       const std::string w = "rotation of joint '" + out.names[j].substr(0, 40) + "'";
       const std::vector<float> xyzw = floats(outputs[j], "VEC4", 4, w);
-      check(xyzw.size() == 4 * F, w + " has " + std::to_string(xyzw.size() / 4) + " keys for " + std::to_string(F) + " times");
+      check(xyzw.size() == 4 * F,
+            w + " has " + std::to_string(xyzw.size() / 4) + " keys for " + std::to_string(F) + " times");
       for (size_t i = 0; i < F; ++i) {
         Quat q{xyzw[4 * i + 3], xyzw[4 * i], xyzw[4 * i + 1], xyzw[4 * i + 2]};
         const double n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
@@ -636,8 +645,8 @@ class GlbReader {
       return;
     }
     const std::vector<float> p = floats(translation_output, "VEC3", 3, "root translation");
-    check(p.size() == 3 * F, "root translation has " + std::to_string(p.size() / 3) + " keys for " +
-                                 std::to_string(F) + " times");
+    check(p.size() == 3 * F,
+          "root translation has " + std::to_string(p.size() / 3) + " keys for " + std::to_string(F) + " times");
     for (size_t i = 0; i < F; ++i) {
       const Vec3 t{p[3 * i], p[3 * i + 1], p[3 * i + 2]};
       for (double c : t) check(std::abs(c) <= kMaxMetres, "root translation beyond 1000 km");
@@ -651,8 +660,8 @@ class GlbReader {
   json doc_;
   size_t bin_offset_ = 0;
   uint64_t bin_size_ = 0, buffer_length_ = 0, read_bytes_ = 0;
-  std::vector<int> joint_of_;      // per node: its joint index, or -1
-  std::vector<int64_t> node_of_;   // per joint: its node
+  std::vector<int> joint_of_;     // per node: its joint index, or -1
+  std::vector<int64_t> node_of_;  // per joint: its node
 };
 
 }  // namespace

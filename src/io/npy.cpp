@@ -23,26 +23,40 @@ constexpr size_t kMaxHeaderBytes = 64 * 1024;
 
 int64_t dtype_bytes(NpyDtype d, int64_t string_chars) {
   switch (d) {
-    case NpyDtype::Float32: return 4;
-    case NpyDtype::Float64: return 8;
-    case NpyDtype::Int32: return 4;
-    case NpyDtype::Int64: return 8;
-    case NpyDtype::UInt8: return 1;
-    case NpyDtype::Bool: return 1;
-    case NpyDtype::Unicode: return 4 * string_chars;
+    case NpyDtype::Float32:
+      return 4;
+    case NpyDtype::Float64:
+      return 8;
+    case NpyDtype::Int32:
+      return 4;
+    case NpyDtype::Int64:
+      return 8;
+    case NpyDtype::UInt8:
+      return 1;
+    case NpyDtype::Bool:
+      return 1;
+    case NpyDtype::Unicode:
+      return 4 * string_chars;
   }
   fail_internal("npy: unknown dtype");
 }
 
 std::string dtype_descr(const NpyArray& a) {
   switch (a.dtype) {
-    case NpyDtype::Float32: return "<f4";
-    case NpyDtype::Float64: return "<f8";
-    case NpyDtype::Int32: return "<i4";
-    case NpyDtype::Int64: return "<i8";
-    case NpyDtype::UInt8: return "|u1";
-    case NpyDtype::Bool: return "|b1";
-    case NpyDtype::Unicode: return "<U" + std::to_string(a.string_chars);
+    case NpyDtype::Float32:
+      return "<f4";
+    case NpyDtype::Float64:
+      return "<f8";
+    case NpyDtype::Int32:
+      return "<i4";
+    case NpyDtype::Int64:
+      return "<i8";
+    case NpyDtype::UInt8:
+      return "|u1";
+    case NpyDtype::Bool:
+      return "|b1";
+    case NpyDtype::Unicode:
+      return "<U" + std::to_string(a.string_chars);
   }
   fail_internal("npy: unknown dtype");
 }
@@ -81,8 +95,7 @@ class HeaderParser {
         check(peek() == '}', "expected ',' or '}'");
       }
     }
-    check(have_descr && have_order && have_shape,
-          "header lacks one of 'descr', 'fortran_order', 'shape'");
+    check(have_descr && have_order && have_shape, "header lacks one of 'descr', 'fortran_order', 'shape'");
   }
 
  private:
@@ -131,8 +144,10 @@ class HeaderParser {
       if (peek() == 'L') ++pos_;  // Python 2 long literal
       dims.push_back(v);
       skip_ws();
-      if (peek() == ',') ++pos_;
-      else check(peek() == ')', "expected ',' or ')' in shape");
+      if (peek() == ',')
+        ++pos_;
+      else
+        check(peek() == ')', "expected ',' or ')' in shape");
     }
     ++pos_;
     return dims;
@@ -144,12 +159,18 @@ class HeaderParser {
     check(order != '>', "big-endian data ('" + descr + "') is not supported");
     check(order == '<' || order == '|' || order == '=', "unknown dtype '" + descr + "'");
     check(type != "O", "object arrays (pickled Python data) are refused");
-    if (type == "f4") out.dtype = NpyDtype::Float32;
-    else if (type == "f8") out.dtype = NpyDtype::Float64;
-    else if (type == "i4") out.dtype = NpyDtype::Int32;
-    else if (type == "i8") out.dtype = NpyDtype::Int64;
-    else if (type == "u1") out.dtype = NpyDtype::UInt8;
-    else if (type == "b1") out.dtype = NpyDtype::Bool;
+    if (type == "f4")
+      out.dtype = NpyDtype::Float32;
+    else if (type == "f8")
+      out.dtype = NpyDtype::Float64;
+    else if (type == "i4")
+      out.dtype = NpyDtype::Int32;
+    else if (type == "i8")
+      out.dtype = NpyDtype::Int64;
+    else if (type == "u1")
+      out.dtype = NpyDtype::UInt8;
+    else if (type == "b1")
+      out.dtype = NpyDtype::Bool;
     else if (type[0] == 'U' && type.size() > 1 && type.size() <= 8 &&
              type.find_first_not_of("0123456789", 1) == std::string::npos) {
       out.dtype = NpyDtype::Unicode;
@@ -196,13 +217,26 @@ std::vector<Out> convert(const NpyArray& a) {
   const uint8_t* p = a.data.data();
   for (int64_t i = 0; i < n; ++i) {
     switch (a.dtype) {
-      case NpyDtype::Float32: out[i] = from_floating<Out>(load<float>(p + 4 * i)); break;
-      case NpyDtype::Float64: out[i] = from_floating<Out>(load<double>(p + 8 * i)); break;
-      case NpyDtype::Int32: out[i] = static_cast<Out>(load<int32_t>(p + 4 * i)); break;
-      case NpyDtype::Int64: out[i] = static_cast<Out>(load<int64_t>(p + 8 * i)); break;
-      case NpyDtype::UInt8: out[i] = static_cast<Out>(p[i]); break;
-      case NpyDtype::Bool: out[i] = static_cast<Out>(p[i] != 0); break;
-      case NpyDtype::Unicode: fail_input("npy array", "holds strings, expected numbers");
+      case NpyDtype::Float32:
+        out[i] = from_floating<Out>(load<float>(p + 4 * i));
+        break;
+      case NpyDtype::Float64:
+        out[i] = from_floating<Out>(load<double>(p + 8 * i));
+        break;
+      case NpyDtype::Int32:
+        out[i] = static_cast<Out>(load<int32_t>(p + 4 * i));
+        break;
+      case NpyDtype::Int64:
+        out[i] = static_cast<Out>(load<int64_t>(p + 8 * i));
+        break;
+      case NpyDtype::UInt8:
+        out[i] = static_cast<Out>(p[i]);
+        break;
+      case NpyDtype::Bool:
+        out[i] = static_cast<Out>(p[i] != 0);
+        break;
+      case NpyDtype::Unicode:
+        fail_input("npy array", "holds strings, expected numbers");
     }
   }
   return out;
@@ -214,8 +248,7 @@ NpyArray from_values(NpyDtype dtype, const std::vector<T>& v, std::vector<int64_
   a.dtype = dtype;
   a.shape = std::move(shape);
   if (a.size() != static_cast<int64_t>(v.size()))
-    fail_internal("NpyArray: shape holds " + std::to_string(a.size()) + " elements, given " +
-                  std::to_string(v.size()));
+    fail_internal("NpyArray: shape holds " + std::to_string(a.size()) + " elements, given " + std::to_string(v.size()));
   a.data.resize(v.size() * sizeof(T));
   if (!v.empty()) std::memcpy(a.data.data(), v.data(), a.data.size());
   return a;
@@ -277,12 +310,12 @@ NpyArray NpyArray::from_int64(const std::vector<int64_t>& v, std::vector<int64_t
 }
 
 NpyArray parse_npy(const std::string& bytes, const std::string& where) {
-  check_input(bytes.size() >= kMagicLen + 2 && bytes.compare(0, kMagicLen, kMagic, kMagicLen) == 0,
-              where, "not a .npy file (missing the \\x93NUMPY magic)");
+  check_input(bytes.size() >= kMagicLen + 2 && bytes.compare(0, kMagicLen, kMagic, kMagicLen) == 0, where,
+              "not a .npy file (missing the \\x93NUMPY magic)");
   const int major = static_cast<uint8_t>(bytes[6]);
-  check_input(major >= 1 && major <= 3, where,
-              "unsupported .npy version " + std::to_string(major) + "." +
-                  std::to_string(static_cast<uint8_t>(bytes[7])));
+  check_input(
+      major >= 1 && major <= 3, where,
+      "unsupported .npy version " + std::to_string(major) + "." + std::to_string(static_cast<uint8_t>(bytes[7])));
   const size_t len_bytes = major == 1 ? 2 : 4;
   const size_t prefix = kMagicLen + 2 + len_bytes;
   check_input(bytes.size() >= prefix, where, "truncated .npy header");
@@ -297,15 +330,13 @@ NpyArray parse_npy(const std::string& bytes, const std::string& where) {
   int64_t count = 1, nbytes = 0;
   for (int64_t d : a.shape)
     check_input(!__builtin_mul_overflow(count, d, &count), where, "shape element count overflows");
-  check_input(!__builtin_mul_overflow(count, a.item_bytes(), &nbytes), where,
-              "shape byte count overflows");
+  check_input(!__builtin_mul_overflow(count, a.item_bytes(), &nbytes), where, "shape byte count overflows");
   const uint64_t available = bytes.size() - prefix - header_len;
-  check_input(uint64_t(nbytes) <= available, where,
-              "truncated data: shape needs " + std::to_string(nbytes) + " bytes, file has " +
-                  std::to_string(available));
+  check_input(
+      uint64_t(nbytes) <= available, where,
+      "truncated data: shape needs " + std::to_string(nbytes) + " bytes, file has " + std::to_string(available));
   check_input(uint64_t(nbytes) == available, where,
-              "shape needs " + std::to_string(nbytes) + " data bytes but the file has " +
-                  std::to_string(available));
+              "shape needs " + std::to_string(nbytes) + " data bytes but the file has " + std::to_string(available));
   a.data.assign(bytes.begin() + (prefix + header_len), bytes.end());
   return a;
 }

@@ -21,7 +21,7 @@ struct NpyArray {
 
   int64_t item_bytes() const;
 
-  int64_t size() const;  // number of elements
+  int64_t size() const;                   // number of elements
   std::vector<double> as_double() const;  // any numeric dtype converted
   std::vector<float> as_float() const;
   std::vector<int64_t> as_int64() const;

@@ -119,9 +119,9 @@ Entry parse_entry(const std::string& name, const json& e, const std::string& whe
   check_input(offsets.size() == 2, w, "data_offsets must hold two numbers [begin, end]");
   out.begin = uint64_t(offsets[0]);
   out.end = uint64_t(offsets[1]);
-  check_input(out.begin <= out.end, w,
-              "data_offsets [" + std::to_string(out.begin) + ", " + std::to_string(out.end) +
-                  "] end before they begin");
+  check_input(
+      out.begin <= out.end, w,
+      "data_offsets [" + std::to_string(out.begin) + ", " + std::to_string(out.end) + "] end before they begin");
   const int64_t item = safetensors_dtype_size(out.dtype, w);
   const int64_t numel = checked_numel(out.shape);
   check_input(numel >= 0 && numel <= std::numeric_limits<int64_t>::max() / item, w,
@@ -129,8 +129,8 @@ Entry parse_entry(const std::string& name, const json& e, const std::string& whe
   const uint64_t need = uint64_t(numel * item);
   check_input(out.end - out.begin == need, w,
               "data_offsets [" + std::to_string(out.begin) + ", " + std::to_string(out.end) + "] hold " +
-                  std::to_string(out.end - out.begin) + " bytes but shape " + shape_text(out.shape) +
-                  " of " + out.dtype + " needs " + std::to_string(need));
+                  std::to_string(out.end - out.begin) + " bytes but shape " + shape_text(out.shape) + " of " +
+                  out.dtype + " needs " + std::to_string(need));
   return out;
 }
 
@@ -140,15 +140,13 @@ void check_layout(const std::vector<Entry>& entries, uint64_t data_size, const s
   uint64_t pos = 0;
   const Entry* prev = nullptr;
   for (const Entry& e : entries) {
-    if (e.begin < pos)
-      fail_input(where, "tensors '" + prev->name + "' and '" + e.name + "' overlap in the data");
+    if (e.begin < pos) fail_input(where, "tensors '" + prev->name + "' and '" + e.name + "' overlap in the data");
     if (e.begin > pos)
       fail_input(where, "bytes " + std::to_string(pos) + ".." + std::to_string(e.begin) +
                             " of the data belong to no tensor (a hole before '" + e.name + "')");
     if (e.end > data_size)
       fail_input(where, "tensor '" + e.name + "' ends at data byte " + std::to_string(e.end) +
-                            " but the data holds only " + std::to_string(data_size) +
-                            " bytes (truncated file?)");
+                            " but the data holds only " + std::to_string(data_size) + " bytes (truncated file?)");
     pos = e.end;
     prev = &e;
   }
@@ -181,8 +179,8 @@ uint64_t check_prefix(const unsigned char* prefix, uint64_t file_size, const std
               "safetensors header length " + std::to_string(n) + " exceeds the limit of " +
                   std::to_string(kSafeTensorsMaxHeaderBytes) + " bytes (not a safetensors file?)");
   check_input(n <= file_size - 8, where,
-              "safetensors header length " + std::to_string(n) + " exceeds the file size " +
-                  std::to_string(file_size) + " (truncated or not a safetensors file?)");
+              "safetensors header length " + std::to_string(n) + " exceeds the file size " + std::to_string(file_size) +
+                  " (truncated or not a safetensors file?)");
   return n;
 }
 
@@ -219,13 +217,11 @@ std::vector<Out> as_numbers(const SafeTensor& t, bool allow_float) {
   if (d == "I32") return convert_all<Out>(t, item, [&](const uint8_t* p) { return to(load_le<int32_t>(p)); });
   if (d == "I16") return convert_all<Out>(t, item, [&](const uint8_t* p) { return to(load_le<int16_t>(p)); });
   if (d == "I8") return convert_all<Out>(t, item, [&](const uint8_t* p) { return to(load_le<int8_t>(p)); });
-  if (d == "U8" || d == "BOOL")
-    return convert_all<Out>(t, item, [&](const uint8_t* p) { return to(*p); });
+  if (d == "U8" || d == "BOOL") return convert_all<Out>(t, item, [&](const uint8_t* p) { return to(*p); });
   if (d == "U16") return convert_all<Out>(t, item, [&](const uint8_t* p) { return to(load_le<uint16_t>(p)); });
   if (d == "U32") return convert_all<Out>(t, item, [&](const uint8_t* p) { return to(load_le<uint32_t>(p)); });
   if (d == "U64") return convert_all<Out>(t, item, [&](const uint8_t* p) { return to(load_le<uint64_t>(p)); });
-  fail_input("tensor of dtype " + d, allow_float ? "cannot be converted to numbers"
-                                                 : "is not an integer dtype");
+  fail_input("tensor of dtype " + d, allow_float ? "cannot be converted to numbers" : "is not an integer dtype");
 }
 
 template <typename T>
@@ -234,8 +230,7 @@ SafeTensor pack(const std::string& dtype, const std::vector<T>& values, std::vec
   t.dtype = dtype;
   t.shape = std::move(shape);
   if (checked_numel(t.shape) != int64_t(values.size()))
-    fail_internal("SafeTensor: " + std::to_string(values.size()) + " values do not fill shape " +
-                  shape_text(t.shape));
+    fail_internal("SafeTensor: " + std::to_string(values.size()) + " values do not fill shape " + shape_text(t.shape));
   t.data.resize(values.size() * sizeof(T));
   if (!values.empty()) std::memcpy(t.data.data(), values.data(), t.data.size());
   return t;
@@ -279,9 +274,9 @@ uint16_t float_to_f16(float f) {
   std::memcpy(&x, &f, 4);
   const uint16_t sign = uint16_t((x >> 16) & 0x8000);
   const uint32_t a = x & 0x7fffffffu;
-  if (a > 0x7f800000u) return sign | 0x7e00;  // NaN
-  if (a >= 0x477ff000u) return sign | 0x7c00;  // |f| >= 65520 rounds to infinity
-  if (a < 0x38800000u) {                      // below 2^-14: subnormal half, step 2^-24
+  if (a > 0x7f800000u) return sign | 0x7e00;                     // NaN
+  if (a >= 0x477ff000u) return sign | 0x7c00;                    // |f| >= 65520 rounds to infinity
+  if (a < 0x38800000u) {                                         // below 2^-14: subnormal half, step 2^-24
     const float m = std::nearbyint(std::fabs(f) * 16777216.0f);  // exact scaling, ties to even
     return sign | uint16_t(m);
   }
@@ -295,7 +290,7 @@ uint16_t float_to_bf16(float f) {
   uint32_t x;
   std::memcpy(&x, &f, 4);
   if ((x & 0x7fffffffu) > 0x7f800000u) return uint16_t((x >> 16) | 0x40);  // keep NaN a NaN
-  x += 0x7fff + ((x >> 16) & 1);  // round to nearest even
+  x += 0x7fff + ((x >> 16) & 1);                                           // round to nearest even
   return uint16_t(x >> 16);
 }
 
@@ -348,9 +343,8 @@ std::string serialize_safetensors(const SafeTensorsFile& file) {
     if (name == kMetadataKey) fail_internal("safetensors: '__metadata__' cannot name a tensor");
     const int64_t need = t.numel() * safetensors_dtype_size(t.dtype, "tensor '" + name + "'");
     if (t.numel() < 0 || int64_t(t.data.size()) != need)
-      fail_internal("safetensors: tensor '" + name + "' holds " + std::to_string(t.data.size()) +
-                    " bytes but shape " + shape_text(t.shape) + " of " + t.dtype + " needs " +
-                    std::to_string(need));
+      fail_internal("safetensors: tensor '" + name + "' holds " + std::to_string(t.data.size()) + " bytes but shape " +
+                    shape_text(t.shape) + " of " + t.dtype + " needs " + std::to_string(need));
     header[name] = {{"dtype", t.dtype}, {"shape", t.shape}, {"data_offsets", {offset, offset + t.data.size()}}};
     offset += t.data.size();
   }

@@ -18,7 +18,7 @@ namespace pcmdm {
 constexpr uint64_t kSafeTensorsMaxHeaderBytes = 100'000'000;
 
 struct SafeTensor {
-  std::string dtype = "F32";  // "F32", "F16", "BF16", "F64", "I64", "I32", "I16", "I8", "U8", "BOOL", ...
+  std::string dtype = "F32";   // "F32", "F16", "BF16", "F64", "I64", "I32", "I16", "I8", "U8", "BOOL", ...
   std::vector<int64_t> shape;  // {} is a scalar (one element)
   std::vector<uint8_t> data;   // raw little-endian bytes, C order
 
@@ -59,8 +59,7 @@ std::string serialize_safetensors(const SafeTensorsFile& file);
 // Reads from disk without holding the whole file twice in memory. `want`, when given, selects the
 // tensors to load by name (the others are validated but skipped: e.g. only "text_model." of a
 // full CLIP checkpoint).
-SafeTensorsFile read_safetensors(const std::string& path,
-                                 const std::function<bool(const std::string&)>& want = {});
+SafeTensorsFile read_safetensors(const std::string& path, const std::function<bool(const std::string&)>& want = {});
 void write_safetensors(const std::string& path, const SafeTensorsFile& file);  // atomic
 
 }  // namespace pcmdm

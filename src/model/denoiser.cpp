@@ -15,9 +15,9 @@ namespace {
 // MDM's PositionalEncoding table for arbitrary positions p [N]: pe[2i] = sin(p w_i),
 // pe[2i+1] = cos(p w_i), w_i = 10000^(-2i/d), in float32 as the authors compute it.
 torch::Tensor sinusoidal(const torch::Tensor& positions, int64_t dim) {
-  const torch::Tensor w = torch::exp(torch::arange(0, dim, 2, positions.options()) *
-                                     (-std::log(10000.0) / double(dim)));
-  const torch::Tensor angles = positions.unsqueeze(1) * w.unsqueeze(0);     // [N, d/2]
+  const torch::Tensor w =
+      torch::exp(torch::arange(0, dim, 2, positions.options()) * (-std::log(10000.0) / double(dim)));
+  const torch::Tensor angles = positions.unsqueeze(1) * w.unsqueeze(0);              // [N, d/2]
   return torch::stack({torch::sin(angles), torch::cos(angles)}, 2).view({-1, dim});  // interleaved
 }
 
@@ -40,16 +40,15 @@ DenoiserImpl::DenoiserImpl(const DenoiserConfig& config) : config_(config) {
     separator_ = register_parameter("separator", torch::randn({d}));
   }
   input_proj_ = register_module("input_proj", nn::Linear(config_.feature_dim, d));
-  positions_ = register_buffer(
-      "positions", sinusoidal(torch::arange(config_.num_slots(), torch::kFloat32), d));
+  positions_ = register_buffer("positions", sinusoidal(torch::arange(config_.num_slots(), torch::kFloat32), d));
   dropout_ = register_module("dropout", nn::Dropout(config_.dropout));
   // Post-LN (MDM's and the authors' layer; LibTorch's C++ layer has no norm_first option).
   const nn::TransformerEncoderLayer layer(nn::TransformerEncoderLayerOptions(d, config_.num_heads)
                                               .dim_feedforward(config_.ff_dim)
                                               .dropout(config_.dropout)
                                               .activation(torch::kGELU));
-  encoder_ = register_module("encoder",
-                             nn::TransformerEncoder(nn::TransformerEncoderOptions(layer, config_.num_layers)));
+  encoder_ =
+      register_module("encoder", nn::TransformerEncoder(nn::TransformerEncoderOptions(layer, config_.num_layers)));
   output_proj_ = register_module("output_proj", nn::Linear(d, config_.feature_dim));
 }
 
@@ -65,8 +64,8 @@ torch::Tensor DenoiserImpl::forward(const torch::Tensor& x_t, const torch::Tenso
   check_inputs(x_t, timesteps, text_emb, past, has_past, frame_mask);
   const int64_t batch = x_t.size(0), frames = x_t.size(1), h = config_.past_frames;
   const auto bool_opts = torch::TensorOptions().dtype(torch::kBool).device(x_t.device());
-  const torch::Tensor real = frame_mask.defined() ? frame_mask.to(torch::kBool)
-                                                  : torch::ones({batch, frames}, bool_opts);
+  const torch::Tensor real =
+      frame_mask.defined() ? frame_mask.to(torch::kBool) : torch::ones({batch, frames}, bool_opts);
   // Padding frames are zeroed so that nothing there (not even NaN) reaches a real token.
   const torch::Tensor x = x_t.masked_fill(real.logical_not().unsqueeze(-1), 0.0);
   const int64_t first_frame_slot = h > 0 ? h + 2 : 1;
@@ -75,10 +74,9 @@ torch::Tensor DenoiserImpl::forward(const torch::Tensor& x_t, const torch::Tenso
   std::vector<torch::Tensor> ignore = {torch::zeros({batch, 1}, bool_opts)};
   std::vector<torch::Tensor> slots = {positions_.slice(0, 0, 1)};
   if (h > 0 && past.defined()) {  // rows without a past keep the slots, masked out
-    const torch::Tensor with_past = has_past.defined() ? has_past.to(torch::kBool)
-                                                       : torch::ones({batch}, bool_opts);
+    const torch::Tensor with_past = has_past.defined() ? has_past.to(torch::kBool) : torch::ones({batch}, bool_opts);
     const torch::Tensor past_clean = past.masked_fill(with_past.logical_not().view({batch, 1, 1}), 0.0);
-    tokens.push_back(past_proj_->forward(past_clean));                        // Past Encoder
+    tokens.push_back(past_proj_->forward(past_clean));  // Past Encoder
     tokens.push_back(separator_.view({1, 1, -1}).expand({batch, 1, -1}));
     ignore.push_back(with_past.logical_not().view({batch, 1}).expand({batch, h + 1}));
     slots.push_back(positions_.slice(0, 1, h + 2));
@@ -92,9 +90,9 @@ torch::Tensor DenoiserImpl::forward(const torch::Tensor& x_t, const torch::Tenso
   return output_proj_->forward(out.slice(0, out.size(0) - frames).transpose(0, 1));
 }
 
-void DenoiserImpl::check_inputs(const torch::Tensor& x_t, const torch::Tensor& timesteps,
-                                const torch::Tensor& text_emb, const torch::Tensor& past,
-                                const torch::Tensor& has_past, const torch::Tensor& frame_mask) const {
+void DenoiserImpl::check_inputs(const torch::Tensor& x_t, const torch::Tensor& timesteps, const torch::Tensor& text_emb,
+                                const torch::Tensor& past, const torch::Tensor& has_past,
+                                const torch::Tensor& frame_mask) const {
   const std::string where = "denoiser";
   check_input(x_t.defined() && x_t.dim() == 3 && x_t.size(2) == config_.feature_dim, where,
               "x_t must be [B, T, " + std::to_string(config_.feature_dim) + "], got " + shape_of(x_t));
@@ -104,21 +102,21 @@ void DenoiserImpl::check_inputs(const torch::Tensor& x_t, const torch::Tensor& t
                   std::to_string(config_.max_frames) + ")");
   check_input(timesteps.defined() && timesteps.dim() == 1 && timesteps.size(0) == batch, where,
               "timesteps must be [" + std::to_string(batch) + "], got " + shape_of(timesteps));
-  check_input(text_emb.defined() && text_emb.dim() == 2 && text_emb.size(0) == batch &&
-                  text_emb.size(1) == config_.text_dim,
-              where, "text_emb must be [B, " + std::to_string(config_.text_dim) + "], got " +
-                         shape_of(text_emb));
+  check_input(
+      text_emb.defined() && text_emb.dim() == 2 && text_emb.size(0) == batch && text_emb.size(1) == config_.text_dim,
+      where, "text_emb must be [B, " + std::to_string(config_.text_dim) + "], got " + shape_of(text_emb));
   if (config_.past_frames > 0 && past.defined())
     check_input(past.dim() == 3 && past.size(0) == batch && past.size(1) == config_.past_frames &&
                     past.size(2) == config_.feature_dim,
-                where, "past must be [B, " + std::to_string(config_.past_frames) + ", " +
-                           std::to_string(config_.feature_dim) + "], got " + shape_of(past));
+                where,
+                "past must be [B, " + std::to_string(config_.past_frames) + ", " + std::to_string(config_.feature_dim) +
+                    "], got " + shape_of(past));
   if (has_past.defined())
     check_input(has_past.dim() == 1 && has_past.size(0) == batch, where,
                 "has_past must be [B], got " + shape_of(has_past));
   if (frame_mask.defined())
-    check_input(frame_mask.dim() == 2 && frame_mask.size(0) == batch && frame_mask.size(1) == frames,
-                where, "frame_mask must be [B, T], got " + shape_of(frame_mask));
+    check_input(frame_mask.dim() == 2 && frame_mask.size(0) == batch && frame_mask.size(1) == frames, where,
+                "frame_mask must be [B, T], got " + shape_of(frame_mask));
 }
 
 }  // namespace pcmdm

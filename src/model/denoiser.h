@@ -27,9 +27,8 @@ struct DenoiserConfig {
   nlohmann::json to_json() const;
   // Throws BadInput on bad values and unknown keys (keys starting with '_' are comments);
   // missing keys keep their defaults. `where` names the input in messages (e.g. a file path).
-  static DenoiserConfig from_json(const nlohmann::json& j,
-                                  const std::string& where = "denoiser config");
-  static DenoiserConfig from_file(const std::string& path);  // a JSON file, as from_json
+  static DenoiserConfig from_json(const nlohmann::json& j, const std::string& where = "denoiser config");
+  static DenoiserConfig from_file(const std::string& path);           // a JSON file, as from_json
   void validate(const std::string& where = "denoiser config") const;  // BadInput on nonsense
   int num_slots() const { return 1 + (past_frames > 0 ? past_frames + 1 : 0) + max_frames; }
 };
@@ -45,9 +44,9 @@ class DenoiserImpl : public torch::nn::Module {
   // A row's output does not depend on padding frames, on its past when has_past is false, nor on
   // the other rows of the batch. Throws BadInput for shapes that do not fit the config (e.g. T
   // beyond max_frames).
-  torch::Tensor forward(const torch::Tensor& x_t, const torch::Tensor& timesteps,
-                        const torch::Tensor& text_emb, const torch::Tensor& past = {},
-                        const torch::Tensor& has_past = {}, const torch::Tensor& frame_mask = {});
+  torch::Tensor forward(const torch::Tensor& x_t, const torch::Tensor& timesteps, const torch::Tensor& text_emb,
+                        const torch::Tensor& past = {}, const torch::Tensor& has_past = {},
+                        const torch::Tensor& frame_mask = {});
 
   const DenoiserConfig& config() const { return config_; }
 
@@ -62,9 +61,8 @@ class DenoiserImpl : public torch::nn::Module {
   torch::nn::TransformerEncoder encoder_{nullptr};
 
   torch::Tensor condition_token(const torch::Tensor& timesteps, const torch::Tensor& text_emb);
-  void check_inputs(const torch::Tensor& x_t, const torch::Tensor& timesteps,
-                    const torch::Tensor& text_emb, const torch::Tensor& past,
-                    const torch::Tensor& has_past, const torch::Tensor& frame_mask) const;
+  void check_inputs(const torch::Tensor& x_t, const torch::Tensor& timesteps, const torch::Tensor& text_emb,
+                    const torch::Tensor& past, const torch::Tensor& has_past, const torch::Tensor& frame_mask) const;
 };
 TORCH_MODULE(Denoiser);
 

@@ -23,16 +23,15 @@ double read_double(const nlohmann::json& v, const std::string& where, const std:
 
 void check_range(int v, int lo, int hi, const std::string& where, const std::string& key) {
   check_input(v >= lo && v <= hi, where,
-              key + " = " + std::to_string(v) + " is outside " + std::to_string(lo) + ".." +
-                  std::to_string(hi));
+              key + " = " + std::to_string(v) + " is outside " + std::to_string(lo) + ".." + std::to_string(hi));
 }
 
 }  // namespace
 
 nlohmann::json DenoiserConfig::to_json() const {
-  return {{"feature_dim", feature_dim}, {"latent_dim", latent_dim},   {"num_heads", num_heads},
-          {"ff_dim", ff_dim},           {"num_layers", num_layers},   {"dropout", dropout},
-          {"past_frames", past_frames}, {"text_dim", text_dim},       {"max_frames", max_frames}};
+  return {{"feature_dim", feature_dim}, {"latent_dim", latent_dim}, {"num_heads", num_heads},
+          {"ff_dim", ff_dim},           {"num_layers", num_layers}, {"dropout", dropout},
+          {"past_frames", past_frames}, {"text_dim", text_dim},     {"max_frames", max_frames}};
 }
 
 DenoiserConfig DenoiserConfig::from_json(const nlohmann::json& j, const std::string& where) {
@@ -40,16 +39,26 @@ DenoiserConfig DenoiserConfig::from_json(const nlohmann::json& j, const std::str
   DenoiserConfig c;
   for (const auto& [key, v] : j.items()) {
     if (!key.empty() && key[0] == '_') continue;  // a comment
-    if (key == "feature_dim") c.feature_dim = read_int(v, where, key);
-    else if (key == "latent_dim") c.latent_dim = read_int(v, where, key);
-    else if (key == "num_heads") c.num_heads = read_int(v, where, key);
-    else if (key == "ff_dim") c.ff_dim = read_int(v, where, key);
-    else if (key == "num_layers") c.num_layers = read_int(v, where, key);
-    else if (key == "dropout") c.dropout = read_double(v, where, key);
-    else if (key == "past_frames") c.past_frames = read_int(v, where, key);
-    else if (key == "text_dim") c.text_dim = read_int(v, where, key);
-    else if (key == "max_frames") c.max_frames = read_int(v, where, key);
-    else fail_input(where, "unknown key \"" + key + "\"");
+    if (key == "feature_dim")
+      c.feature_dim = read_int(v, where, key);
+    else if (key == "latent_dim")
+      c.latent_dim = read_int(v, where, key);
+    else if (key == "num_heads")
+      c.num_heads = read_int(v, where, key);
+    else if (key == "ff_dim")
+      c.ff_dim = read_int(v, where, key);
+    else if (key == "num_layers")
+      c.num_layers = read_int(v, where, key);
+    else if (key == "dropout")
+      c.dropout = read_double(v, where, key);
+    else if (key == "past_frames")
+      c.past_frames = read_int(v, where, key);
+    else if (key == "text_dim")
+      c.text_dim = read_int(v, where, key);
+    else if (key == "max_frames")
+      c.max_frames = read_int(v, where, key);
+    else
+      fail_input(where, "unknown key \"" + key + "\"");
   }
   c.validate(where);
   return c;
@@ -74,13 +83,12 @@ void DenoiserConfig::validate(const std::string& where) const {
   check_range(latent_dim, 2, 1 << 15, where, "latent_dim");
   check_input(latent_dim % 2 == 0, where, "latent_dim must be even (sinusoidal positions)");
   check_range(num_heads, 1, latent_dim, where, "num_heads");
-  check_input(latent_dim % num_heads == 0, where,
-              "num_heads = " + std::to_string(num_heads) + " does not divide latent_dim = " +
-                  std::to_string(latent_dim));
+  check_input(
+      latent_dim % num_heads == 0, where,
+      "num_heads = " + std::to_string(num_heads) + " does not divide latent_dim = " + std::to_string(latent_dim));
   check_range(ff_dim, 1, 1 << 17, where, "ff_dim");
   check_range(num_layers, 1, 256, where, "num_layers");
-  check_input(dropout >= 0.0 && dropout < 1.0, where,
-              "dropout = " + std::to_string(dropout) + " is outside [0, 1)");
+  check_input(dropout >= 0.0 && dropout < 1.0, where, "dropout = " + std::to_string(dropout) + " is outside [0, 1)");
   check_range(past_frames, 0, 1024, where, "past_frames");
   check_range(text_dim, 1, 1 << 16, where, "text_dim");
   check_range(max_frames, 1, 1 << 16, where, "max_frames");

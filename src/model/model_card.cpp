@@ -31,7 +31,7 @@ json model_card(const MotionModel& model) {
   json card;
   const DenoiserConfig& c = model.config;
   card["architecture"] = c.past_frames > 0 ? "pcmdm" : "mdm";
-  card["denoiser"] = {{"latent_dim", c.latent_dim}, {"num_layers", c.num_layers}, {"num_heads", c.num_heads},
+  card["denoiser"] = {{"latent_dim", c.latent_dim}, {"num_layers", c.num_layers},   {"num_heads", c.num_heads},
                       {"ff_dim", c.ff_dim},         {"past_frames", c.past_frames}, {"feature_dim", c.feature_dim}};
   card["parameters"] = {{"denoiser", parameter_count(*model.denoiser)},
                         {"text_encoder", model.text_module ? parameter_count(*model.text_module) : 0}};
@@ -57,7 +57,9 @@ json model_card(const MotionModel& model) {
   const Skeleton& s = model.skeleton;
   card["skeleton"] = {{"joints", s.n_joints()},
                       {"root", s.names.empty() ? "" : s.names[0]},
-                      {"up_axis", s.up_axis == 1 ? "Y" : s.up_axis == 2 ? "Z" : "X"},
+                      {"up_axis", s.up_axis == 1   ? "Y"
+                                  : s.up_axis == 2 ? "Z"
+                                                   : "X"},
                       {"metres_per_unit", s.metres_per_unit},
                       {"joint_names", s.names}};
   const json& p = model.provenance;
@@ -88,8 +90,8 @@ std::string model_card_text(const json& card) {
   line("architecture", buf);
   const json& n = card["parameters"];
   std::snprintf(buf, sizeof buf, "%.2f M (denoiser %.2f M, text encoder %.2f M)",
-                (n["denoiser"].get<double>() + n["text_encoder"].get<double>()) / 1e6, n["denoiser"].get<double>() / 1e6,
-                n["text_encoder"].get<double>() / 1e6);
+                (n["denoiser"].get<double>() + n["text_encoder"].get<double>()) / 1e6,
+                n["denoiser"].get<double>() / 1e6, n["text_encoder"].get<double>() / 1e6);
   line("parameters", buf);
   const json& t = card["text_encoder"];
   if (t["kind"] == "builtin") {
@@ -115,7 +117,8 @@ std::string model_card_text(const json& card) {
                 k["metres_per_unit"].get<double>());
   line("skeleton", buf);
   std::string training;
-  for (const auto& [key, value] : card["training"].items()) training += (training.empty() ? "" : ", ") + key + " " + text_of(value);
+  for (const auto& [key, value] : card["training"].items())
+    training += (training.empty() ? "" : ", ") + key + " " + text_of(value);
   line("training", training.empty() ? "not recorded" : training);
   line("licence", text_of(card["licence"]));
   return out;

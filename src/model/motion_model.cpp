@@ -9,6 +9,7 @@
 #include "text/safetensors_torch.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
+#include "util/json_file.h"
 
 namespace pcmdm {
 namespace {
@@ -53,9 +54,12 @@ Skeleton skeleton_from_json(const nlohmann::json& j, const std::string& where) {
 
 const char* heading_name(HeadingMode m) {
   switch (m) {
-    case HeadingMode::Reference: return "reference";
-    case HeadingMode::Robust: return "robust";
-    case HeadingMode::None: return "none";
+    case HeadingMode::Reference:
+      return "reference";
+    case HeadingMode::Robust:
+      return "robust";
+    case HeadingMode::None:
+      return "none";
   }
   return "none";
 }
@@ -128,12 +132,7 @@ MotionModel MotionModel::load(const std::string& path, torch::Device device) {
   const std::string dir = resolve_dir(path);
   const std::string json_path = dir + "/model.json";
   const std::string weights_path = dir + "/model.safetensors";
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(read_file(json_path));
-  } catch (const nlohmann::json::exception& e) {  // also out_of_range: "1e999"
-    fail_input(json_path, std::string("not valid JSON: ") + e.what());
-  }
+  nlohmann::json j = read_json_file(json_path);
   MotionModel m;
   try {
     check_input(j.value("format", "") == "pcmdm-model-1", json_path, "not a pcmdm model (format)");
@@ -158,8 +157,8 @@ MotionModel MotionModel::load(const std::string& path, torch::Device device) {
 
   SafeTensorsFile weights = read_safetensors(weights_path);
   auto crc = weights.metadata.find("pcmdm.crc32");
-  check_input(crc != weights.metadata.end() && crc->second == std::to_string(checksum(weights)),
-              weights_path, "checksum mismatch: the file is corrupted");
+  check_input(crc != weights.metadata.end() && crc->second == std::to_string(checksum(weights)), weights_path,
+              "checksum mismatch: the file is corrupted");
   m.denoiser = Denoiser(m.config);
   load_module_state(*m.denoiser, weights, weights_path, "denoiser.");
   load_module_state(*m.text_module, weights, weights_path, "text.");

@@ -154,8 +154,8 @@ Features motion_to_features(const Skeleton& skeleton, const Motion& motion, cons
 Motion features_to_motion(const Skeleton& skeleton, const Features& features, double fps) {
   const int J = skeleton.n_joints();
   check_input(features.dim == feature_dim(J), "features",
-              "dimension " + std::to_string(features.dim) + " does not fit a skeleton of " +
-                  std::to_string(J) + " joints (expected " + std::to_string(feature_dim(J)) + ")");
+              "dimension " + std::to_string(features.dim) + " does not fit a skeleton of " + std::to_string(J) +
+                  " joints (expected " + std::to_string(feature_dim(J)) + ")");
   check_input(features.values.size() == size_t(features.n_frames) * features.dim, "features",
               "value count disagrees with frames x dimension");
   const int up = skeleton.up_axis;
@@ -187,9 +187,9 @@ std::vector<Features> split_features(const Features& features, const std::vector
     check_input(n >= 0, "split_features", "negative segment length");
     total += n;
   }
-  check_input(total == features.n_frames, "split_features",
-              "segment lengths sum to " + std::to_string(total) + " frames, the clip has " +
-                  std::to_string(features.n_frames));
+  check_input(
+      total == features.n_frames, "split_features",
+      "segment lengths sum to " + std::to_string(total) + " frames, the clip has " + std::to_string(features.n_frames));
   std::vector<Features> parts;
   int first = 0;
   for (int n : n_frames) {

@@ -17,8 +17,8 @@ void Motion::resize(int frames, int joints) {
 
 Motion Motion::slice(int first_frame, int count) const {
   if (first_frame < 0 || count < 0 || first_frame + count > n_frames)
-    fail_internal("Motion::slice: frames [" + std::to_string(first_frame) + ", " +
-                  std::to_string(first_frame + count) + ") outside a motion of " + std::to_string(n_frames));
+    fail_internal("Motion::slice: frames [" + std::to_string(first_frame) + ", " + std::to_string(first_frame + count) +
+                  ") outside a motion of " + std::to_string(n_frames));
   Motion out;
   out.fps = fps;
   out.n_frames = count;
@@ -30,8 +30,7 @@ Motion Motion::slice(int first_frame, int count) const {
 }
 
 static void check_sizes(const Skeleton& skeleton, const Motion& motion) {
-  if (motion.n_joints != skeleton.n_joints() ||
-      motion.rotations.size() != size_t(motion.n_frames) * motion.n_joints ||
+  if (motion.n_joints != skeleton.n_joints() || motion.rotations.size() != size_t(motion.n_frames) * motion.n_joints ||
       motion.root_positions.size() != size_t(motion.n_frames))
     fail_internal("motion of " + std::to_string(motion.n_joints) + " joints does not fit a skeleton of " +
                   std::to_string(skeleton.n_joints()));
@@ -111,11 +110,10 @@ Motion resample(const Motion& motion, double target_fps) {
       for (int j = 0; j < motion.n_joints; ++j) out.rotation(i, j) = motion.rotation(f0, j);
       continue;
     }
-    out.root_positions[i] =
-        add(scale(motion.root_positions[f0], 1 - u), scale(motion.root_positions[f0 + 1], u));
+    out.root_positions[i] = add(scale(motion.root_positions[f0], 1 - u), scale(motion.root_positions[f0 + 1], u));
     for (int j = 0; j < motion.n_joints; ++j) {
-      const Quat q = slerp(matrix_to_quaternion(motion.rotation(f0, j)),
-                           matrix_to_quaternion(motion.rotation(f0 + 1, j)), u);
+      const Quat q =
+          slerp(matrix_to_quaternion(motion.rotation(f0, j)), matrix_to_quaternion(motion.rotation(f0 + 1, j)), u);
       out.rotation(i, j) = quaternion_to_matrix(q);
     }
   }

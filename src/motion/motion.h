@@ -11,7 +11,7 @@ struct Motion {
   double fps = 30.0;
   int n_frames = 0;
   int n_joints = 0;
-  std::vector<Mat3> rotations;  // [frame * n_joints + joint], local to the parent; joint 0 global
+  std::vector<Mat3> rotations;       // [frame * n_joints + joint], local to the parent; joint 0 global
   std::vector<Vec3> root_positions;  // [frame], in the skeleton's unit
 
   const Mat3& rotation(int frame, int joint) const { return rotations[size_t(frame) * n_joints + joint]; }

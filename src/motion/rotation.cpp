@@ -70,8 +70,7 @@ Quat matrix_to_quaternion(const Mat3& m) {
   const double x = 0.5 * sqrt_positive_part(1 + m00 - m11 - m22);
   const double y = 0.5 * sqrt_positive_part(1 - m00 + m11 - m22);
   const double z = 0.5 * sqrt_positive_part(1 - m00 - m11 + m22);
-  return {w, copysign_ref(x, m[7] - m[5]), copysign_ref(y, m[2] - m[6]),
-          copysign_ref(z, m[3] - m[1])};
+  return {w, copysign_ref(x, m[7] - m[5]), copysign_ref(y, m[2] - m[6]), copysign_ref(z, m[3] - m[1])};
 }
 
 Mat3 axis_angle_to_matrix(const Vec3& aa) { return quaternion_to_matrix(axis_angle_to_quaternion(aa)); }
@@ -93,9 +92,12 @@ Mat3 rotation_6d_to_matrix(const Rot6d& d) {
 Mat3 axis_rotation(int axis, double radians) {
   const double c = std::cos(radians), s = std::sin(radians);
   switch (axis) {
-    case 0: return {1, 0, 0, 0, c, -s, 0, s, c};
-    case 1: return {c, 0, s, 0, 1, 0, -s, 0, c};
-    case 2: return {c, -s, 0, s, c, 0, 0, 0, 1};
+    case 0:
+      return {1, 0, 0, 0, c, -s, 0, s, c};
+    case 1:
+      return {c, 0, s, 0, 1, 0, -s, 0, c};
+    case 2:
+      return {c, -s, 0, s, c, 0, 0, 0, 1};
   }
   fail_internal("axis_rotation: axis must be 0, 1 or 2, got " + std::to_string(axis));
 }
@@ -106,12 +108,12 @@ static std::array<int, 3> euler_axes(const std::string& order) {
   std::array<int, 3> axes{};
   for (int i = 0; i < 3; ++i) {
     const char c = order[i];
-    check_input(c == 'X' || c == 'Y' || c == 'Z' || c == 'x' || c == 'y' || c == 'z',
-                "rotation order '" + order + "'", "expected only the letters X, Y, Z");
+    check_input(c == 'X' || c == 'Y' || c == 'Z' || c == 'x' || c == 'y' || c == 'z', "rotation order '" + order + "'",
+                "expected only the letters X, Y, Z");
     axes[i] = (c == 'X' || c == 'x') ? 0 : (c == 'Y' || c == 'y') ? 1 : 2;
   }
-  check_input(axes[0] != axes[1] && axes[1] != axes[2] && axes[0] != axes[2],
-              "rotation order '" + order + "'", "expected each of X, Y, Z once");
+  check_input(axes[0] != axes[1] && axes[1] != axes[2] && axes[0] != axes[2], "rotation order '" + order + "'",
+              "expected each of X, Y, Z once");
   return axes;
 }
 

@@ -31,7 +31,7 @@ Quat matrix_to_quaternion(const Mat3& m);  // sqrt-positive-part with copysign, 
 Mat3 axis_angle_to_matrix(const Vec3& aa);
 Vec3 matrix_to_axis_angle(const Mat3& m);
 Rot6d matrix_to_rotation_6d(const Mat3& m);
-Mat3 rotation_6d_to_matrix(const Rot6d& d);  // Gram-Schmidt, normalise with eps 1e-12
+Mat3 rotation_6d_to_matrix(const Rot6d& d);    // Gram-Schmidt, normalise with eps 1e-12
 Mat3 axis_rotation(int axis, double radians);  // about X (0), Y (1) or Z (2)
 
 // Euler angles as BVH channels give them: `order` is the channel order, e.g. "ZXY" for

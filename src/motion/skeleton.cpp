@@ -17,18 +17,18 @@ void Skeleton::validate(const std::string& where) const {
   const size_t n = names.size();
   check_input(n > 0, where, "skeleton has no joints");
   check_input(parents.size() == n && offsets.size() == n, where,
-              "skeleton has " + std::to_string(n) + " names but " + std::to_string(parents.size()) +
-                  " parents and " + std::to_string(offsets.size()) + " offsets");
-  check_input(end_sites.size() == has_end_site.size() && (end_sites.empty() || end_sites.size() == n),
-              where, "skeleton end sites do not match its joints");
+              "skeleton has " + std::to_string(n) + " names but " + std::to_string(parents.size()) + " parents and " +
+                  std::to_string(offsets.size()) + " offsets");
+  check_input(end_sites.size() == has_end_site.size() && (end_sites.empty() || end_sites.size() == n), where,
+              "skeleton end sites do not match its joints");
   check_input(parents[0] == -1, where, "the first joint '" + names[0] + "' must be the root (parent -1)");
   std::set<std::string> seen;
   for (size_t j = 0; j < n; ++j) {
     check_input(seen.insert(names[j]).second, where, "joint name '" + names[j] + "' appears twice");
     if (j == 0) continue;
-    check_input(parents[j] >= 0 && size_t(parents[j]) < j, where,
-                "joint '" + names[j] + "' has parent " + std::to_string(parents[j]) +
-                    ", which does not come before it");
+    check_input(
+        parents[j] >= 0 && size_t(parents[j]) < j, where,
+        "joint '" + names[j] + "' has parent " + std::to_string(parents[j]) + ", which does not come before it");
   }
   check_input(up_axis == 1 || up_axis == 2, where, "up axis must be Y (1) or Z (2)");
   check_input(metres_per_unit > 0 && std::isfinite(metres_per_unit), where, "metres per unit must be positive");

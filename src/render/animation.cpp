@@ -33,7 +33,8 @@ struct Animation::Plan {
     if (follow) return {view.floor, track.targets[i][0], track.targets[i][2], 2.2};
     double lo_x = 1e18, hi_x = -1e18, lo_z = 1e18, hi_z = -1e18;
     for (const P3& p : view.root_path)
-      lo_x = std::min(lo_x, p[0]), hi_x = std::max(hi_x, p[0]), lo_z = std::min(lo_z, p[2]), hi_z = std::max(hi_z, p[2]);
+      lo_x = std::min(lo_x, p[0]), hi_x = std::max(hi_x, p[0]), lo_z = std::min(lo_z, p[2]),
+      hi_z = std::max(hi_z, p[2]);
     return {view.floor, (lo_x + hi_x) / 2, (lo_z + hi_z) / 2, std::hypot(hi_x - lo_x, hi_z - lo_z) / 2 + 1.8};
   }
   Image background(int i) const {
@@ -83,7 +84,8 @@ static void draw_overlay(Image& img, const RenderInput& in, int t) {
   std::string prompt = in.segments.empty() ? "" : in.segments[seg].text;
   fill_rect(img, 0, 0, w, 28, kPaper, 0.7f);
   if (!prompt.empty()) {
-    draw_text(img, 8, 5, fit_text(std::to_string(seg + 1) + ". " + prompt, 15, w - 16, true), 15, mix(c, kInk, 0.3f), true);
+    draw_text(img, 8, 5, fit_text(std::to_string(seg + 1) + ". " + prompt, 15, w - 16, true), 15, mix(c, kInk, 0.3f),
+              true);
   }
   char counter[64];
   std::snprintf(counter, sizeof counter, "frame %d / %d    %.2f s", t + 1, in.n_frames, t / in.fps);
@@ -97,8 +99,8 @@ static void draw_overlay(Image& img, const RenderInput& in, int t) {
   } else {
     for (size_t i = 0; i < in.segments.size(); ++i) {
       const auto& s = in.segments[i];
-      fill_rect(img, int(std::lround(x_of(s.first_frame))), y0, int(std::lround(x_of(s.first_frame + s.n_frames))),
-                y1, mix(segment_color(int(i)), kPaper, int(i) == seg ? 0.f : 0.45f));
+      fill_rect(img, int(std::lround(x_of(s.first_frame))), y0, int(std::lround(x_of(s.first_frame + s.n_frames))), y1,
+                mix(segment_color(int(i)), kPaper, int(i) == seg ? 0.f : 0.45f));
     }
   }
   const double cx = x_of(t + 0.5);

@@ -18,8 +18,7 @@ Camera Camera::look_at(const P3& target, double azimuth, double elevation, doubl
   c.eye = target + towards_eye * distance;
   c.forward = towards_eye * -1.0;
   c.right = {std::cos(azimuth), 0, -std::sin(azimuth)};  // forward x world up, normalised
-  c.up = {c.right[1] * c.forward[2] - c.right[2] * c.forward[1],
-          c.right[2] * c.forward[0] - c.right[0] * c.forward[2],
+  c.up = {c.right[1] * c.forward[2] - c.right[2] * c.forward[1], c.right[2] * c.forward[0] - c.right[0] * c.forward[2],
           c.right[0] * c.forward[1] - c.right[1] * c.forward[0]};
   return c;
 }
@@ -35,9 +34,7 @@ Vec2 Camera::project(const P3& p) const {
   return {cx + f * c[0] / z, cy - f * c[1] / z};
 }
 
-P3 Camera::ray(double u, double v) const {
-  return forward + right * ((u - cx) / f) + up * ((cy - v) / f);
-}
+P3 Camera::ray(double u, double v) const { return forward + right * ((u - cx) / f) + up * ((cy - v) / f); }
 
 Camera Camera::translated(const P3& offset) const {
   Camera c = *this;
@@ -45,8 +42,8 @@ Camera Camera::translated(const P3& offset) const {
   return c;
 }
 
-double fit_to_points(std::vector<Camera>& cameras, const std::vector<std::vector<P3>>& points,
-                   double x0, double y0, double x1, double y1, double margin) {
+double fit_to_points(std::vector<Camera>& cameras, const std::vector<std::vector<P3>>& points, double x0, double y0,
+                     double x1, double y1, double margin) {
   double lo_x = std::numeric_limits<double>::infinity(), hi_x = -lo_x, lo_y = lo_x, hi_y = -lo_x;
   for (size_t i = 0; i < cameras.size() && i < points.size(); ++i)
     for (const P3& p : points[i]) {

@@ -29,8 +29,8 @@ struct Camera {
 // points[i]. Sets f, cx, cy (shared by all cameras) so that all points fit the rectangle
 // [x0 + margin, x1 - margin] x [y0 + margin, y1 - margin] with the content centred.
 // Returns the content's height / width before fitting (to size a picture to its content).
-double fit_to_points(std::vector<Camera>& cameras, const std::vector<std::vector<P3>>& points,
-                   double x0, double y0, double x1, double y1, double margin);
+double fit_to_points(std::vector<Camera>& cameras, const std::vector<std::vector<P3>>& points, double x0, double y0,
+                     double x1, double y1, double margin);
 
 P3 operator+(const P3& a, const P3& b);
 P3 operator-(const P3& a, const P3& b);

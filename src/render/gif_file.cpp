@@ -76,8 +76,7 @@ void GifWriter::add_frame(const Image& frame, int delay_cs) {
           x0 = std::min(x0, x), x1 = std::max(x1, x + 1), y0 = std::min(y0, y), y1 = std::max(y1, y + 1);
     if (x1 <= x0) x0 = y0 = 0, x1 = y1 = 1;
   }
-  GraphicsControlBlock gcb{DISPOSE_DO_NOT, false, std::max(delay_cs, 0),
-                           first ? NO_TRANSPARENT_COLOR : kTransparent};
+  GraphicsControlBlock gcb{DISPOSE_DO_NOT, false, std::max(delay_cs, 0), first ? NO_TRANSPARENT_COLOR : kTransparent};
   GifByteType ext[4];
   EGifGCBToExtension(&gcb, ext);
   check_gif(EGifPutExtension(s_->gif, GRAPHICS_EXT_FUNC_CODE, 4, ext), s_->gif, "frame delay");

@@ -9,9 +9,7 @@ Color mix(const Color& a, const Color& b, float t) {
   return {a.r + (b.r - a.r) * t, a.g + (b.g - a.g) * t, a.b + (b.b - a.b) * t};
 }
 
-Color hex_color(uint32_t rgb) {
-  return {float((rgb >> 16) & 255), float((rgb >> 8) & 255), float(rgb & 255)};
-}
+Color hex_color(uint32_t rgb) { return {float((rgb >> 16) & 255), float((rgb >> 8) & 255), float(rgb & 255)}; }
 
 static uint8_t to_byte(float v) { return v <= 0.f ? 0 : v >= 255.f ? 255 : uint8_t(v + 0.5f); }
 
@@ -82,8 +80,7 @@ void draw_disc(Image& img, Vec2 centre, double radius, const Color& c, float alp
   draw_line(img, centre, centre, 2 * radius, c, alpha);
 }
 
-void draw_polyline(Image& img, const std::vector<Vec2>& pts, double width, const Color& c,
-                   float alpha) {
+void draw_polyline(Image& img, const std::vector<Vec2>& pts, double width, const Color& c, float alpha) {
   for (size_t i = 1; i < pts.size(); ++i) draw_line(img, pts[i - 1], pts[i], width, c, alpha);
 }
 

@@ -37,8 +37,7 @@ void vertical_gradient(Image& img, const Color& top, const Color& bottom);
 // A line of `width` pixels with round caps between two points (pixel centres at +0.5).
 void draw_line(Image& img, Vec2 a, Vec2 b, double width, const Color& c, float alpha = 1.f);
 void draw_disc(Image& img, Vec2 centre, double radius, const Color& c, float alpha = 1.f);
-void draw_polyline(Image& img, const std::vector<Vec2>& pts, double width, const Color& c,
-                   float alpha = 1.f);
+void draw_polyline(Image& img, const std::vector<Vec2>& pts, double width, const Color& c, float alpha = 1.f);
 void paste(Image& dst, const Image& src, int x, int y);
 
 }  // namespace pcmdm::render

@@ -11,9 +11,7 @@ std::vector<int> smpl_body_parents() {
 // Bandai: Hips Spine Chest Neck Head Shoulder_L UpperArm_L LowerArm_L Hand_L Shoulder_R
 // UpperArm_R LowerArm_R Hand_R UpperLeg_L LowerLeg_L Foot_L Toes_L UpperLeg_R LowerLeg_R Foot_R
 // Toes_R.
-std::vector<int> bandai_parents() {
-  return {-1, 0, 1, 2, 3, 2, 5, 6, 7, 2, 9, 10, 11, 0, 13, 14, 15, 0, 17, 18, 19};
-}
+std::vector<int> bandai_parents() { return {-1, 0, 1, 2, 3, 2, 5, 6, 7, 2, 9, 10, 11, 0, 13, 14, 15, 0, 17, 18, 19}; }
 
 std::vector<int> known_parents(int n_joints) {
   if (n_joints == 22) return smpl_body_parents();

@@ -90,9 +90,8 @@ static P3 smoothed_root(const MotionView& v, int frame, int half) {
   return s * (1.0 / count);
 }
 
-CameraTrack plan_cameras(const RenderInput& in, const MotionView& view, const std::vector<int>& frames,
-                         bool follow, double smooth_seconds, double x0, double y0, double x1, double y1,
-                         double margin) {
+CameraTrack plan_cameras(const RenderInput& in, const MotionView& view, const std::vector<int>& frames, bool follow,
+                         double smooth_seconds, double x0, double y0, double x1, double y1, double margin) {
   CameraTrack track;
   const double y_mid = (view.floor + view.y_hi) / 2;
   std::vector<std::vector<P3>> points;

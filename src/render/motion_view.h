@@ -12,10 +12,10 @@ namespace pcmdm::render {
 
 struct MotionView {
   SkeletonStyle skeleton;
-  double floor = 0;               // lowest joint height over the whole motion
+  double floor = 0;  // lowest joint height over the whole motion
   double azimuth = 0, elevation = 0;
-  double y_lo = 0, y_hi = 0;      // joint height range
-  std::vector<P3> root_path;      // root (joint 0) per frame
+  double y_lo = 0, y_hi = 0;  // joint height range
+  std::vector<P3> root_path;  // root (joint 0) per frame
 };
 
 MotionView make_motion_view(const RenderInput& in, double elevation_deg = 22.0);
@@ -29,12 +29,11 @@ std::vector<P3> framing_points(const RenderInput& in, const MotionView& view, in
 // f/cx/cy are fitted so every framing point of every frame lies inside the rectangle.
 struct CameraTrack {
   std::vector<Camera> cameras;
-  std::vector<P3> targets;  // the point each camera looks at
+  std::vector<P3> targets;    // the point each camera looks at
   double content_aspect = 1;  // height / width of the framed content
 };
-CameraTrack plan_cameras(const RenderInput& in, const MotionView& view, const std::vector<int>& frames,
-                         bool follow, double smooth_seconds, double x0, double y0, double x1, double y1,
-                         double margin);
+CameraTrack plan_cameras(const RenderInput& in, const MotionView& view, const std::vector<int>& frames, bool follow,
+                         double smooth_seconds, double x0, double y0, double x1, double y1, double margin);
 
 // Whether the root travels far enough that a fixed camera would make the figure small.
 bool path_is_long(const MotionView& view, double threshold_m = 2.5);

@@ -20,14 +20,12 @@ void RenderInput::validate(const std::string& where) const {
                   std::to_string(joints.size()));
   for (size_t i = 0; i < joints.size(); ++i)
     if (!std::isfinite(joints[i]))
-      fail_input(where, "joint position is not finite (NaN or inf) at frame " +
-                            std::to_string(i / 3 / n_joints) + ", joint " +
-                            std::to_string(i / 3 % n_joints));
+      fail_input(where, "joint position is not finite (NaN or inf) at frame " + std::to_string(i / 3 / n_joints) +
+                            ", joint " + std::to_string(i / 3 % n_joints));
   check_input(std::isfinite(fps) && fps > 0 && fps <= 1000, where, "fps must be in (0, 1000]");
   if (!parents.empty()) {
     check_input(int(parents.size()) == n_joints, where,
-                "parents lists " + std::to_string(parents.size()) + " joints, motion has " +
-                    std::to_string(n_joints));
+                "parents lists " + std::to_string(parents.size()) + " joints, motion has " + std::to_string(n_joints));
     for (int j = 0; j < n_joints; ++j)
       check_input(parents[j] >= -1 && parents[j] < n_joints && parents[j] != j, where,
                   "parent of joint " + std::to_string(j) + " is out of range");
@@ -82,13 +80,15 @@ void apply_segments_json(const std::string& json_text, const std::string& where,
     if (j.contains("segments")) {
       in.segments.clear();
       for (const auto& s : j.at("segments"))
-        in.segments.push_back({s.value("text", std::string()), s.at("first_frame").get<int>(),
-                               s.at("n_frames").get<int>()});
+        in.segments.push_back(
+            {s.value("text", std::string()), s.at("first_frame").get<int>(), s.at("n_frames").get<int>()});
     }
     std::string caption;
     if (j.contains("sampler")) caption += j.at("sampler").get<std::string>() + " sampler";
-    if (j.contains("steps")) caption += (caption.empty() ? "" : ", ") + std::to_string(j.at("steps").get<int>()) + " steps";
-    if (j.contains("seed")) caption += (caption.empty() ? "seed " : ", seed ") + std::to_string(j.at("seed").get<long long>());
+    if (j.contains("steps"))
+      caption += (caption.empty() ? "" : ", ") + std::to_string(j.at("steps").get<int>()) + " steps";
+    if (j.contains("seed"))
+      caption += (caption.empty() ? "seed " : ", seed ") + std::to_string(j.at("seed").get<long long>());
     if (!caption.empty()) in.caption = caption;
   } catch (const nlohmann::json::exception& e) {
     fail_input(where, std::string("unexpected value: ") + e.what());

@@ -25,8 +25,8 @@ void write_still_png(const std::string& path, const RenderInput& in, const Rende
 
 void write_gif(const std::string& path, const RenderInput& in, const RenderOptions& opt) {
   in.validate("render");
-  const int step = opt.gif_frame_step > 0 ? opt.gif_frame_step
-                                          : default_gif_frame_step(in.fps) * (camera_follows(in) ? 2 : 1);
+  const int step =
+      opt.gif_frame_step > 0 ? opt.gif_frame_step : default_gif_frame_step(in.fps) * (camera_follows(in) ? 2 : 1);
   Animation anim(in, opt, opt.gif_size, step);
   // One palette for all frames, from up to 8 frames spread over the motion.
   std::vector<Image> samples;

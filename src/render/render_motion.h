@@ -19,15 +19,15 @@
 namespace pcmdm::render {
 
 struct RenderOptions {
-  int image_width = 1000;   // motion.png
-  int strip_panels = 10;    // frames in the strip (fewer if the motion is shorter); 0: no strip
+  int image_width = 1000;  // motion.png
+  int strip_panels = 10;   // frames in the strip (fewer if the motion is shorter); 0: no strip
   int strip_columns = 5;
-  int gif_size = 320;       // motion.gif is gif_size x gif_size
-  int gif_frame_step = 0;   // 0: every frame up to 30 fps, every 2nd up to 60, ...; x2 when following
-  int video_size = 640;     // motion.mp4 (even)
-  bool ground = true;       // false: plain background (used by tests)
-  bool labels = true;       // false: no text, legend, timeline (used by tests)
-  bool write_mp4 = true;    // render_outputs writes motion.mp4 when ffmpeg is available
+  int gif_size = 320;      // motion.gif is gif_size x gif_size
+  int gif_frame_step = 0;  // 0: every frame up to 30 fps, every 2nd up to 60, ...; x2 when following
+  int video_size = 640;    // motion.mp4 (even)
+  bool ground = true;      // false: plain background (used by tests)
+  bool labels = true;      // false: no text, legend, timeline (used by tests)
+  bool write_mp4 = true;   // render_outputs writes motion.mp4 when ffmpeg is available
 };
 
 Image render_overview(const RenderInput& in, const RenderOptions& opt);

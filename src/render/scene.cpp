@@ -46,8 +46,7 @@ static float grid_coverage(double x, float reach, float inv_fp, float strength, 
   return std::clamp(float((reach - dist) * inv_fp), 0.f, 1.f) * strength;
 }
 
-FloorView::FloorView(const Camera& cam, double floor, int width, int height, const SceneStyle& style)
-    : style_(style) {
+FloorView::FloorView(const Camera& cam, double floor, int width, int height, const SceneStyle& style) : style_(style) {
   // Floor hits of the pixel centres of two rows (and one column past the edge), so that each
   // pixel's footprint comes from its right and lower neighbours without casting extra rays.
   const int w = width;
@@ -95,8 +94,7 @@ void draw_ground(Image& img, const Camera& cam, const GroundRegion& g, const Sce
   FloorView(cam, g.height, img.width, img.height, s).draw(img, cam, g);
 }
 
-void draw_contact_shadow(Image& img, const Camera& cam, const P3& centre, double floor, double radius,
-                         float strength) {
+void draw_contact_shadow(Image& img, const Camera& cam, const P3& centre, double floor, double radius, float strength) {
   double lo_u = 1e18, hi_u = -1e18, lo_v = 1e18, hi_v = -1e18;
   for (int dx = -1; dx <= 1; dx += 2)
     for (int dz = -1; dz <= 1; dz += 2) {
@@ -138,8 +136,8 @@ static Color side_shade(const Color& c, Side side) {
   return c;
 }
 
-void draw_figure(Image& img, const Camera& cam, const std::vector<P3>& joints,
-                 const SkeletonStyle& sk, const FigureStyle& style) {
+void draw_figure(Image& img, const Camera& cam, const std::vector<P3>& joints, const SkeletonStyle& sk,
+                 const FigureStyle& style) {
   const int n = int(joints.size());
   std::vector<Stroke> strokes;
   for (int j = 0; j < n; ++j) {

@@ -19,9 +19,9 @@ struct SceneStyle {
 };
 
 struct GroundRegion {
-  double height = 0;           // y of the floor
+  double height = 0;  // y of the floor
   double centre_x = 0, centre_z = 0;
-  double radius = 3;           // the grid fades out towards this distance from the centre
+  double radius = 3;  // the grid fades out towards this distance from the centre
 };
 
 struct FigureStyle {
@@ -55,11 +55,10 @@ class FloorView {
   std::vector<Pixel> pixels_;
   SceneStyle style_;
 };
-void draw_contact_shadow(Image& img, const Camera& cam, const P3& centre, double floor, double radius,
-                         float strength);
+void draw_contact_shadow(Image& img, const Camera& cam, const P3& centre, double floor, double radius, float strength);
 void draw_ground_path(Image& img, const Camera& cam, const std::vector<P3>& points, double floor,
                       const std::vector<Color>& colors, double width_px);
-void draw_figure(Image& img, const Camera& cam, const std::vector<P3>& joints,
-                 const SkeletonStyle& skeleton, const FigureStyle& style);
+void draw_figure(Image& img, const Camera& cam, const std::vector<P3>& joints, const SkeletonStyle& skeleton,
+                 const FigureStyle& style);
 
 }  // namespace pcmdm::render

@@ -27,8 +27,7 @@ struct PairedAnimation {
   int n = 0;
 
   PairedAnimation(const RenderInput& l, const RenderInput& r, const RenderOptions& opt, int size, int step_l)
-      : left(l, opt, size, step_l),
-        right(r, opt, size, std::max(1, int(std::lround(step_l * r.fps / l.fps)))) {
+      : left(l, opt, size, step_l), right(r, opt, size, std::max(1, int(std::lround(step_l * r.fps / l.fps)))) {
     const double seconds = std::max(left.n_frames() / left.fps(), right.n_frames() / right.fps());
     n = std::max(1, int(std::ceil(seconds * left.fps() - 1e-9)));
   }
@@ -99,9 +98,8 @@ void render_side_by_side_to_file(const std::string& path, const RenderInput& lef
   fail_input(path, "unknown output format '" + ext + "' (use .png, .gif or .mp4)");
 }
 
-RenderReport render_side_by_side_outputs(const std::string& out_dir, const std::string& base,
-                                         const RenderInput& left, const RenderInput& right,
-                                         const RenderOptions& opt) {
+RenderReport render_side_by_side_outputs(const std::string& out_dir, const std::string& base, const RenderInput& left,
+                                         const RenderInput& right, const RenderOptions& opt) {
   RenderReport report;
   const std::string stem = (std::filesystem::path(out_dir) / base).string();
   write_side_by_side_png(stem + ".png", left, right, opt);

@@ -20,8 +20,7 @@ void write_side_by_side_mp4(const std::string& path, const RenderInput& left, co
 void render_side_by_side_to_file(const std::string& path, const RenderInput& left, const RenderInput& right,
                                  const RenderOptions& opt);
 // <base>.png, <base>.gif and (with ffmpeg and opt.write_mp4) <base>.mp4 in out_dir.
-RenderReport render_side_by_side_outputs(const std::string& out_dir, const std::string& base,
-                                         const RenderInput& left, const RenderInput& right,
-                                         const RenderOptions& opt);
+RenderReport render_side_by_side_outputs(const std::string& out_dir, const std::string& base, const RenderInput& left,
+                                         const RenderInput& right, const RenderOptions& opt);
 
 }  // namespace pcmdm::render

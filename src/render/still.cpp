@@ -62,7 +62,8 @@ void draw_legend(Image& img, const RenderInput& in) {
 std::vector<int> overview_frames(const RenderInput& in, const MotionView& view) {
   double path = 0;
   for (size_t i = 1; i < view.root_path.size(); ++i)
-    path += std::hypot(view.root_path[i][0] - view.root_path[i - 1][0], view.root_path[i][2] - view.root_path[i - 1][2]);
+    path +=
+        std::hypot(view.root_path[i][0] - view.root_path[i - 1][0], view.root_path[i][2] - view.root_path[i - 1][2]);
   const int n = std::clamp(int(std::lround(path / 0.45)) + 3, 4, 16);
   const int k = std::max(1, in.n_frames / n);
   std::vector<int> frames;

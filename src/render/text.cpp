@@ -67,8 +67,7 @@ class TrueTypeFont {
     auto f = std::unique_ptr<TrueTypeFont>(new TrueTypeFont);
     f->bytes_ = ss.str();
     const auto* data = reinterpret_cast<const unsigned char*>(f->bytes_.data());
-    if (f->bytes_.empty() || !stbtt_InitFont(&f->info_, data, stbtt_GetFontOffsetForIndex(data, 0)))
-      return nullptr;
+    if (f->bytes_.empty() || !stbtt_InitFont(&f->info_, data, stbtt_GetFontOffsetForIndex(data, 0))) return nullptr;
     return f;
   }
 
@@ -137,8 +136,7 @@ double easy_width(const std::string& s, double size_px) {
   return stb_easy_font_width(a.data()) * size_px / kEasyLine;
 }
 
-double easy_draw(Image& img, double x, double y_top, const std::string& s, double size_px,
-                 const Color& color) {
+double easy_draw(Image& img, double x, double y_top, const std::string& s, double size_px, const Color& color) {
   std::string a = ascii_only(s);
   std::vector<float> buf(a.size() * 4 * 4 * 20 + 64);  // at most ~20 quads a character
   int quads = stb_easy_font_print(0, 0, a.data(), nullptr, buf.data(), int(buf.size() * sizeof(float)));
@@ -158,8 +156,7 @@ double easy_draw(Image& img, double x, double y_top, const std::string& s, doubl
   }
   int ix = int(std::lround(x)), iy = int(std::lround(y_top));
   for (int py = 0; py < h; ++py)
-    for (int px = 0; px < w; ++px)
-      img.blend(ix + px, iy + py, color, std::min(1.f, mask[size_t(py) * w + px]));
+    for (int px = 0; px < w; ++px) img.blend(ix + px, iy + py, color, std::min(1.f, mask[size_t(py) * w + px]));
   return easy_width(s, size_px);
 }
 
@@ -178,8 +175,8 @@ double text_width(const std::string& utf8, double size_px, bool bold) {
   return w;
 }
 
-double draw_text(Image& img, double x, double y_top, const std::string& utf8, double size_px,
-                 const Color& color, bool bold) {
+double draw_text(Image& img, double x, double y_top, const std::string& utf8, double size_px, const Color& color,
+                 bool bold) {
   TrueTypeFont* f = font(bold);
   if (!f) return easy_draw(img, x, y_top, utf8, size_px, color);
   auto cps = decode_utf8(utf8);
@@ -189,8 +186,7 @@ double draw_text(Image& img, double x, double y_top, const std::string& utf8, do
     const Glyph& g = f->glyph(cps[i], size_px);
     int gx = int(std::lround(pen)) + g.x0, gy = int(baseline) + g.y0;
     for (int py = 0; py < g.h; ++py)
-      for (int px = 0; px < g.w; ++px)
-        img.blend(gx + px, gy + py, color, g.alpha[size_t(py) * g.w + px] / 255.f);
+      for (int px = 0; px < g.w; ++px) img.blend(gx + px, gy + py, color, g.alpha[size_t(py) * g.w + px] / 255.f);
     pen += f->advance(cps[i], i + 1 < cps.size() ? cps[i + 1] : 0, size_px);
   }
   return pen - x;
@@ -208,8 +204,8 @@ std::string fit_text(const std::string& utf8, double size_px, double max_width, 
   return "";
 }
 
-std::vector<std::string> wrap_text(const std::string& utf8, double size_px, double max_width,
-                                   int max_lines, bool bold) {
+std::vector<std::string> wrap_text(const std::string& utf8, double size_px, double max_width, int max_lines,
+                                   bool bold) {
   std::vector<std::string> words, lines;
   std::istringstream ss(utf8);
   for (std::string w; ss >> w;) words.push_back(w);

@@ -15,12 +15,12 @@ bool truetype_font_available();
 double text_width(const std::string& utf8, double size_px, bool bold = false);
 double line_height(double size_px);
 // Draws one line whose box starts at (x, y_top); returns its width in pixels.
-double draw_text(Image& img, double x, double y_top, const std::string& utf8, double size_px,
-                 const Color& color, bool bold = false);
+double draw_text(Image& img, double x, double y_top, const std::string& utf8, double size_px, const Color& color,
+                 bool bold = false);
 // The text cut to `max_width` pixels, ending in "..." when it had to be cut.
 std::string fit_text(const std::string& utf8, double size_px, double max_width, bool bold = false);
 // Word-wrapped into at most `max_lines` lines of `max_width`; the last line is cut with "...".
-std::vector<std::string> wrap_text(const std::string& utf8, double size_px, double max_width,
-                                   int max_lines, bool bold = false);
+std::vector<std::string> wrap_text(const std::string& utf8, double size_px, double max_width, int max_lines,
+                                   bool bold = false);
 
 }  // namespace pcmdm::render

@@ -36,12 +36,13 @@ static std::string shell_quote(const std::string& s) {
 Mp4Writer::Mp4Writer(const std::string& path, int width, int height, double fps)
     : path_(path), tmp_(path + ".tmp." + std::to_string(::getpid())), width_(width), height_(height) {
   const std::string ffmpeg = find_on_path("ffmpeg");
-  check_input(!ffmpeg.empty(), path, "writing .mp4 needs the ffmpeg program on PATH (apt-get install ffmpeg); "
+  check_input(!ffmpeg.empty(), path,
+              "writing .mp4 needs the ffmpeg program on PATH (apt-get install ffmpeg); "
               "motion.gif and motion.png need nothing extra");
   if (width % 2 || height % 2) fail_internal("Mp4Writer: width and height must be even");
   std::ostringstream cmd;
-  cmd << shell_quote(ffmpeg) << " -loglevel error -nostdin -y -f rawvideo -pix_fmt rgb24 -s " << width << "x"
-      << height << " -r " << fps << " -i - -c:v libx264 -preset veryfast -pix_fmt yuv420p -crf 20 -movflags +faststart -f mp4 "
+  cmd << shell_quote(ffmpeg) << " -loglevel error -nostdin -y -f rawvideo -pix_fmt rgb24 -s " << width << "x" << height
+      << " -r " << fps << " -i - -c:v libx264 -preset veryfast -pix_fmt yuv420p -crf 20 -movflags +faststart -f mp4 "
       << shell_quote(tmp_);
   std::signal(SIGPIPE, SIG_IGN);  // an ffmpeg that dies must give a write error, not kill us
   pipe_ = ::popen(cmd.str().c_str(), "w");

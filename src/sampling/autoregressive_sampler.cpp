@@ -1,13 +1,22 @@
-#include "sampling/autoregressive_sampler.h"
-
+// PCMDM's autoregressive generation: segment i is sampled conditioned on the last h frames of
+// segment i-1 (the past encoder's X^h). With an MDM network it is the independent sampler, in turn.
 #include "sampling/denoise_loop.h"
+#include "sampling/sampler.h"
 #include "sampling/sampler_registry.h"
 
 namespace pcmdm {
 
+class AutoregressiveSampler : public Sampler {
+ public:
+  using Sampler::Sampler;
+  torch::Tensor sample(X0Predictor& model, const ReverseProcess& reverse, const std::vector<SegmentPlan>& segments,
+                       NoiseSource& noise) override;
+  std::string name() const override { return info().name; }
+  static SamplerInfo info();
+};
+
 torch::Tensor AutoregressiveSampler::sample(X0Predictor& model, const ReverseProcess& reverse,
-                                            const std::vector<SegmentPlan>& segments,
-                                            NoiseSource& noise) {
+                                            const std::vector<SegmentPlan>& segments, NoiseSource& noise) {
   start_progress(reverse.num_steps() * int(segments.size()));
   std::vector<torch::Tensor> generated;
   for (const auto& segment : segments) {
@@ -29,10 +38,6 @@ SamplerInfo AutoregressiveSampler::info() {
   return i;
 }
 
-SamplerEntry autoregressive_sampler_entry() {
-  return {AutoregressiveSampler::info(), [](const SamplerOptions& o) -> std::unique_ptr<Sampler> {
-            return std::make_unique<AutoregressiveSampler>(o);
-          }};
-}
+SamplerEntry autoregressive_sampler_entry() { return entry_of<AutoregressiveSampler>(); }
 
 }  // namespace pcmdm

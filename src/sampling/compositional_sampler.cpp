@@ -32,8 +32,7 @@ torch::Tensor CompositionalSampler::split_into_windows(const torch::Tensor& canv
   return pad_batch(rows).first;
 }
 
-torch::Tensor CompositionalSampler::blend_windows(const torch::Tensor& x0_windows,
-                                                  const std::vector<Window>& windows,
+torch::Tensor CompositionalSampler::blend_windows(const torch::Tensor& x0_windows, const std::vector<Window>& windows,
                                                   int64_t canvas_frames) {
   auto sum = torch::zeros({canvas_frames, x0_windows.size(2)}, x0_windows.options());
   auto count = torch::zeros({canvas_frames, 1}, x0_windows.options());
@@ -46,8 +45,7 @@ torch::Tensor CompositionalSampler::blend_windows(const torch::Tensor& x0_window
 }
 
 // Windows i > 0 are conditioned on the last h frames of window i-1's x̂_0.
-static torch::Tensor past_of_windows(const torch::Tensor& x0_canvas, const std::vector<Window>& windows,
-                                     int h) {
+static torch::Tensor past_of_windows(const torch::Tensor& x0_canvas, const std::vector<Window>& windows, int h) {
   std::vector<torch::Tensor> pasts;
   pasts.push_back(torch::zeros({1, h, x0_canvas.size(1)}, x0_canvas.options()));
   for (size_t i = 1; i < windows.size(); ++i) {
@@ -57,8 +55,8 @@ static torch::Tensor past_of_windows(const torch::Tensor& x0_canvas, const std::
   return torch::cat(pasts, 0);
 }
 
-torch::Tensor CompositionalSampler::predict_windows(X0Predictor& model, const Run& run,
-                                                    const torch::Tensor& windows_t, int64_t t) {
+torch::Tensor CompositionalSampler::predict_windows(X0Predictor& model, const Run& run, const torch::Tensor& windows_t,
+                                                    int64_t t) {
   DenoiserInput input{windows_t, run.texts, {}, {}, run.frame_mask};
   if (model.past_frames() > 0) {
     const int64_t n = int64_t(run.windows.size());
@@ -89,8 +87,8 @@ torch::Tensor CompositionalSampler::step(X0Predictor& model, const ReverseProces
                                          const torch::Tensor& canvas_t, int64_t t, NoiseSource& noise) const {
   auto windows_t = split_into_windows(canvas_t, run.windows);  // SPLIT(M_t), Eq. 12
   const bool in_turn = model.past_frames() > 0 && (options_.sequential_windows || !run.x0_canvas.defined());
-  auto x0_windows = in_turn ? predict_windows_in_turn(model, run, windows_t, t)
-                            : predict_windows(model, run, windows_t, t);
+  auto x0_windows =
+      in_turn ? predict_windows_in_turn(model, run, windows_t, t) : predict_windows(model, run, windows_t, t);
   run.x0_canvas = blend_windows(x0_windows, run.windows, canvas_t.size(0));  // Eq. 14-16
   if (observer) observer(t, x0_windows, run.x0_canvas);
   // M_{t-1} ~ N(mu(M_t, x̂_0), beta~_t); the posterior mean is linear in x̂_0, so averaging x̂_0
@@ -123,7 +121,8 @@ torch::Tensor CompositionalSampler::sample(X0Predictor& model, const ReverseProc
 SamplerInfo CompositionalSampler::info() {
   SamplerInfo i;
   i.name = "compositional";
-  i.summary = "Compositional Transition Sampling (Eq. 10-16): all segments on one canvas, windows blended on L_Tr frames";
+  i.summary =
+      "Compositional Transition Sampling (Eq. 10-16): all segments on one canvas, windows blended on L_Tr frames";
   i.streams = false;
   i.why_not_streams =
       "compositional sampling denoises the whole stream at once, so it cannot grow prompt by prompt: use POST "
@@ -143,10 +142,6 @@ SamplerInfo CompositionalSampler::info() {
   return i;
 }
 
-SamplerEntry compositional_sampler_entry() {
-  return {CompositionalSampler::info(), [](const SamplerOptions& o) -> std::unique_ptr<Sampler> {
-            return std::make_unique<CompositionalSampler>(o);
-          }};
-}
+SamplerEntry compositional_sampler_entry() { return entry_of<CompositionalSampler>(); }
 
 }  // namespace pcmdm

@@ -16,8 +16,8 @@ struct Window {
 class CompositionalSampler : public Sampler {
  public:
   using Sampler::Sampler;
-  torch::Tensor sample(X0Predictor& model, const ReverseProcess& reverse,
-                       const std::vector<SegmentPlan>& segments, NoiseSource& noise) override;
+  torch::Tensor sample(X0Predictor& model, const ReverseProcess& reverse, const std::vector<SegmentPlan>& segments,
+                       NoiseSource& noise) override;
   std::string name() const override { return info().name; }
   static SamplerInfo info();
 

@@ -3,6 +3,7 @@
 // shared by the command line and the HTTP request parser.
 #include <cstdint>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "sampling/sampler_options.h"
@@ -21,5 +22,9 @@ struct GenerationOptions {
   bool strict_words = false;
   std::function<void(const std::string&)> on_notice;
 };
+
+// {"sampler", "steps", "ddim", "guidance", "seed", "transition_frames", "inpaint_frames"}: how a
+// motion was made, as segments.json and POST /api/generate's answer record it.
+nlohmann::json settings_json(const GenerationOptions& o);
 
 }  // namespace pcmdm

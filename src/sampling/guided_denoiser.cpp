@@ -2,21 +2,18 @@
 
 namespace pcmdm {
 
-GuidedDenoiser::GuidedDenoiser(Denoiser network, const GaussianDiffusion& diffusion,
-                               double guidance_scale)
+GuidedDenoiser::GuidedDenoiser(Denoiser network, const GaussianDiffusion& diffusion, double guidance_scale)
     : network_(std::move(network)), diffusion_(diffusion), guidance_scale_(guidance_scale) {
   network_->eval();
 }
 
-static torch::Tensor repeat_rows(const torch::Tensor& t) {
-  return t.defined() ? torch::cat({t, t}, 0) : t;
-}
+static torch::Tensor repeat_rows(const torch::Tensor& t) { return t.defined() ? torch::cat({t, t}, 0) : t; }
 
 torch::Tensor GuidedDenoiser::predict_x0(const DenoiserInput& in, int64_t step) {
   torch::NoGradGuard no_grad;
   const int64_t batch = in.x_t.size(0);
-  auto timesteps = torch::full({batch}, diffusion_.model_timestep(step),
-                               torch::dtype(torch::kLong).device(in.x_t.device()));
+  auto timesteps =
+      torch::full({batch}, diffusion_.model_timestep(step), torch::dtype(torch::kLong).device(in.x_t.device()));
   ++network_calls_;
   if (guidance_scale_ == 1.0) {
     return network_->forward(in.x_t, timesteps, in.text_emb, in.past, in.has_past, in.frame_mask);

@@ -1,13 +1,21 @@
-#include "sampling/independent_sampler.h"
-
+// The MDM baseline: every segment on its own, all in one batch. Transitions jump.
 #include "sampling/denoise_loop.h"
+#include "sampling/sampler.h"
 #include "sampling/sampler_registry.h"
 
 namespace pcmdm {
 
+class IndependentSampler : public Sampler {
+ public:
+  using Sampler::Sampler;
+  torch::Tensor sample(X0Predictor& model, const ReverseProcess& reverse, const std::vector<SegmentPlan>& segments,
+                       NoiseSource& noise) override;
+  std::string name() const override { return info().name; }
+  static SamplerInfo info();
+};
+
 torch::Tensor IndependentSampler::sample(X0Predictor& model, const ReverseProcess& reverse,
-                                         const std::vector<SegmentPlan>& segments,
-                                         NoiseSource& noise) {
+                                         const std::vector<SegmentPlan>& segments, NoiseSource& noise) {
   start_progress(reverse.num_steps());
   const int64_t n = int64_t(segments.size()), dim = model.feature_dim();
   std::vector<torch::Tensor> noise_rows, texts;
@@ -36,10 +44,6 @@ SamplerInfo IndependentSampler::info() {
   return i;
 }
 
-SamplerEntry independent_sampler_entry() {
-  return {IndependentSampler::info(), [](const SamplerOptions& o) -> std::unique_ptr<Sampler> {
-            return std::make_unique<IndependentSampler>(o);
-          }};
-}
+SamplerEntry independent_sampler_entry() { return entry_of<IndependentSampler>(); }
 
 }  // namespace pcmdm

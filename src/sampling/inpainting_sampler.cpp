@@ -11,16 +11,14 @@ void overwrite_known_frames(torch::Tensor& x0_hat, const torch::Tensor& known_fr
 }
 
 torch::Tensor InpaintingSampler::sample(X0Predictor& model, const ReverseProcess& reverse,
-                                        const std::vector<SegmentPlan>& segments,
-                                        NoiseSource& noise) {
+                                        const std::vector<SegmentPlan>& segments, NoiseSource& noise) {
   start_progress(reverse.num_steps() * int(segments.size()));
   const int k = options_.inpaint_frames, h = model.past_frames();
   std::vector<torch::Tensor> generated;
   inpainted_prefixes_.clear();
   for (const auto& segment : segments) {
     if (generated.empty()) {  // the first segment has nothing to inpaint from
-      auto input = segment_input(model, noise.randn({1, segment.n_frames, model.feature_dim()}),
-                                 segment.text_emb, {});
+      auto input = segment_input(model, noise.randn({1, segment.n_frames, model.feature_dim()}), segment.text_emb, {});
       generated.push_back(denoise(model, reverse, input, noise, nullptr, [&] { step_done(); })[0]);
       continue;
     }
@@ -55,10 +53,6 @@ SamplerInfo InpaintingSampler::info() {
   return i;
 }
 
-SamplerEntry inpainting_sampler_entry() {
-  return {InpaintingSampler::info(), [](const SamplerOptions& o) -> std::unique_ptr<Sampler> {
-            return std::make_unique<InpaintingSampler>(o);
-          }};
-}
+SamplerEntry inpainting_sampler_entry() { return entry_of<InpaintingSampler>(); }
 
 }  // namespace pcmdm

@@ -20,8 +20,8 @@ enum class TableRow {
 
 struct SamplerInfo {
   std::string name;
-  std::string summary;  // one line, for --help and GET /api/model
-  bool streams = false;  // a serve session can append prompts one at a time
+  std::string summary;          // one line, for --help and GET /api/model
+  bool streams = false;         // a serve session can append prompts one at a time
   std::string why_not_streams;  // when !streams: what to use instead (the API's 400)
   TableRow table_row = TableRow::Plus;
   // Throws BadInput (naming the flag) when the options do not suit this sampler.

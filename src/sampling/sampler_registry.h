@@ -15,6 +15,13 @@ struct SamplerEntry {
   std::unique_ptr<Sampler> (*make)(const SamplerOptions& options);
 };
 
+// What a sampler's <name>_sampler_entry() returns: its info() and a factory.
+template <class ConcreteSampler>
+SamplerEntry entry_of() {
+  return {ConcreteSampler::info(),
+          [](const SamplerOptions& o) -> std::unique_ptr<Sampler> { return std::make_unique<ConcreteSampler>(o); }};
+}
+
 const std::vector<SamplerEntry>& sampler_registry();
 const std::vector<SamplerInfo>& sampler_catalogue();  // the registry's infos, in its order
 

@@ -25,8 +25,8 @@ int checked_frames(const MotionModel& model, const Prompt& prompt, int index, in
   char range[160];
   if (max_frames < 0) {
     max_frames = int(std::floor(kMaxPromptSeconds * model.fps));
-    std::snprintf(range, sizeof range, "%.2f s is outside what the model can generate (%.2f to %.0f s)",
-                  prompt.seconds, model.min_frames / model.fps, kMaxPromptSeconds);
+    std::snprintf(range, sizeof range, "%.2f s is outside what the model can generate (%.2f to %.0f s)", prompt.seconds,
+                  model.min_frames / model.fps, kMaxPromptSeconds);
   } else {
     std::snprintf(range, sizeof range, "%.2f s is outside what the model was trained for (%.2f to %.2f s)",
                   prompt.seconds, model.min_frames / model.fps, model.max_frames / model.fps);
@@ -67,8 +67,7 @@ GeneratedMotion generate_stream(MotionModel& model, const std::vector<Prompt>& p
   torch::InferenceMode inference;
   check_input(!prompts.empty(), "prompts", "at least one prompt is needed");
   check_input(options.steps >= 1 && options.steps <= 1000, "--steps", "must be between 1 and 1000");
-  check_input(std::isfinite(options.guidance_scale) && options.guidance_scale >= 0 &&
-                  options.guidance_scale <= 20,
+  check_input(std::isfinite(options.guidance_scale) && options.guidance_scale >= 0 && options.guidance_scale <= 20,
               "--guidance", "must be between 0 and 20");
   GeneratedMotion g;
   g.prompts = prompts;
@@ -115,13 +114,7 @@ void write_generation(const std::string& out_dir, const GeneratedMotion& g, cons
   write_motion_files(out_dir, g);
   nlohmann::json j;
   j["fps"] = g.fps;
-  j["sampler"] = o.sampler;
-  j["steps"] = o.steps;
-  j["ddim"] = o.ddim;
-  j["guidance"] = o.guidance_scale;
-  j["seed"] = o.seed;
-  j["transition_frames"] = o.sampler_options.transition_frames;
-  j["inpaint_frames"] = o.sampler_options.inpaint_frames;
+  j.update(settings_json(o));
   j["parents"] = g.skeleton.parents;
   j["joint_names"] = g.skeleton.names;
   j["segments"] = nlohmann::json::array();

@@ -23,8 +23,7 @@ std::string joined(const std::vector<std::string>& names) {
 // A JSON object body whose fields are read once each, with types and ranges checked.
 class Body {
  public:
-  Body(const std::string& text, std::vector<std::string> fields, bool empty_is_object)
-      : fields_(std::move(fields)) {
+  Body(const std::string& text, std::vector<std::string> fields, bool empty_is_object) : fields_(std::move(fields)) {
     if (empty_is_object && text.find_first_not_of(" \t\r\n") == std::string::npos) {
       j_ = json::object();
       return;
@@ -115,8 +114,9 @@ Prompt prompt_from_json(const json& e, const std::string& where, const ServeLimi
 
 GenerateRequest parse_generate_request(const std::string& body, const ServeLimits& limits, uint64_t default_seed,
                                        const std::vector<SamplerInfo>& samplers) {
-  Body b(body, {"prompts", "sampler", "steps", "ddim", "seed", "guidance", "transition_frames", "inpaint_frames",
-                "format", "strict_words"},
+  Body b(body,
+         {"prompts", "sampler", "steps", "ddim", "seed", "guidance", "transition_frames", "inpaint_frames", "format",
+          "strict_words"},
          false);
   GenerateRequest r;
   const json& j = b.value();

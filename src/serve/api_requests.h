@@ -26,7 +26,7 @@ GenerateRequest parse_generate_request(const std::string& body, const ServeLimit
 // POST /api/sessions: fixed for the session's lifetime.
 struct SessionSettings {
   std::string sampler = "inpainting";  // one that streams (SamplerInfo::streams)
-  int steps = 20;  // ServeLimits::default_steps
+  int steps = 20;                      // ServeLimits::default_steps
   bool ddim = false;
   double guidance_scale = 2.0;
   uint64_t seed = 0;

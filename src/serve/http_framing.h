@@ -11,9 +11,9 @@
 namespace pcmdm {
 
 struct FramingLimits {
-  size_t max_line_bytes = 8192;        // the request line (414 beyond)
-  size_t max_header_bytes = 16 * 1024; // request line + headers + blank line (431 beyond)
-  size_t max_body_bytes = 64 * 1024;   // Content-Length (413 beyond)
+  size_t max_line_bytes = 8192;         // the request line (414 beyond)
+  size_t max_header_bytes = 16 * 1024;  // request line + headers + blank line (431 beyond)
+  size_t max_body_bytes = 64 * 1024;    // Content-Length (413 beyond)
 };
 
 struct RequestFrame {

@@ -34,27 +34,36 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 constexpr size_t kReadChunk = 64 * 1024;
-constexpr size_t kMaxDrainBytes = 1 << 20;        // read and dropped after a refusal, before closing
+constexpr size_t kMaxDrainBytes = 1 << 20;  // read and dropped after a refusal, before closing
 constexpr auto kLingerTime = std::chrono::seconds(2);
 constexpr auto kSweepEvery = std::chrono::milliseconds(50);
 constexpr auto kAcceptPause = std::chrono::milliseconds(20);  // after EMFILE and friends
 
 const char* reason_phrase(int status) {
   switch (status) {
-    case 400: return "Bad Request";
-    case 408: return "Request Timeout";
-    case 411: return "Length Required";
-    case 413: return "Payload Too Large";
-    case 414: return "URI Too Long";
-    case 431: return "Request Header Fields Too Large";
-    case 503: return "Service Unavailable";
-    default: return "Error";
+    case 400:
+      return "Bad Request";
+    case 408:
+      return "Request Timeout";
+    case 411:
+      return "Length Required";
+    case 413:
+      return "Payload Too Large";
+    case 414:
+      return "URI Too Long";
+    case 431:
+      return "Request Header Fields Too Large";
+    case 503:
+      return "Service Unavailable";
+    default:
+      return "Error";
   }
 }
 
 // A complete error answer that closes the connection, in the API's {"error": ...} form.
 std::string error_response(int status, const std::string& message, int retry_after) {
-  const std::string body = nlohmann::json{{"error", message}}.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+  const std::string body =
+      nlohmann::json{{"error", message}}.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
   std::string r = "HTTP/1.1 " + std::to_string(status) + " " + reason_phrase(status) +
                   "\r\nContent-Type: application/json\r\nContent-Length: " + std::to_string(body.size()) +
                   "\r\nConnection: close\r\n";
@@ -244,8 +253,10 @@ struct HttpFrontDoor::Impl {
         if (open > 2 * options.max_connections) {
           close_connection(fd);
         } else {
-          refuse(ref, 503, "the server is busy: " + std::to_string(options.max_connections) +
-                               " connections are open; try again shortly", now);
+          refuse(ref, 503,
+                 "the server is busy: " + std::to_string(options.max_connections) +
+                     " connections are open; try again shortly",
+                 now);
         }
       }
     }

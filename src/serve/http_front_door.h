@@ -37,14 +37,14 @@ struct FrontDoorOptions {
 };
 
 struct FrontDoorStats {
-  int connections = 0;    // open, all states
-  int workers = 0;        // threads
-  int busy = 0;           // workers answering a request now
-  int waiting = 0;        // complete requests waiting for a worker
-  uint64_t answered = 0;          // requests handed to a worker
-  uint64_t refused_busy = 0;      // 503: every worker busy and the waiting line full, or too many connections
-  uint64_t refused_malformed = 0; // 400/411/413/414/431 answered by the loop itself
-  uint64_t timed_out = 0;         // 408: a request that did not arrive in full in time
+  int connections = 0;             // open, all states
+  int workers = 0;                 // threads
+  int busy = 0;                    // workers answering a request now
+  int waiting = 0;                 // complete requests waiting for a worker
+  uint64_t answered = 0;           // requests handed to a worker
+  uint64_t refused_busy = 0;       // 503: every worker busy and the waiting line full, or too many connections
+  uint64_t refused_malformed = 0;  // 400/411/413/414/431 answered by the loop itself
+  uint64_t timed_out = 0;          // 408: a request that did not arrive in full in time
 };
 
 class HttpFrontDoor {

@@ -76,8 +76,7 @@ FrontDoorOptions front_door_options(const ServeLimits& l) {
   FrontDoorOptions o;
   o.framing.max_body_bytes = l.max_body_bytes;
   // Event streams and generations waiting for their turn hold a worker each; 8 more answer the rest.
-  o.workers = l.http_workers > 0 ? l.http_workers
-                                 : 8 + l.max_event_streams + l.max_queued_jobs + l.max_running_jobs;
+  o.workers = l.http_workers > 0 ? l.http_workers : 8 + l.max_event_streams + l.max_queued_jobs + l.max_running_jobs;
   o.max_waiting = l.max_waiting_requests;
   o.max_connections = l.max_connections;
   o.request_seconds = l.request_timeout_seconds;
@@ -200,13 +199,7 @@ struct MotionServer::Impl {
       return send_attachment(res, f.format(g), f.file, f.content_type);
     }
     json j = motion_json(g);
-    j["sampler"] = r.options.sampler;
-    j["steps"] = r.options.steps;
-    j["ddim"] = r.options.ddim;
-    j["guidance"] = r.options.guidance_scale;
-    j["seed"] = r.options.seed;
-    j["transition_frames"] = r.options.sampler_options.transition_frames;
-    j["inpaint_frames"] = r.options.sampler_options.inpaint_frames;
+    j.update(settings_json(r.options));
     j["generation_seconds"] = seconds;
     send_json(res, 200, j);
   }
@@ -256,8 +249,9 @@ struct MotionServer::Impl {
       throw;
     }
     const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-    events.publish("segment", dump_json({{"segment", index}, {"n_frames", session->n_frames()},
-                                         {"first_changed_frame", first_changed}}));
+    events.publish(
+        "segment",
+        dump_json({{"segment", index}, {"n_frames", session->n_frames()}, {"first_changed_frame", first_changed}}));
     json j = session->document(first_changed);
     j["appended"] = index;
     if (!words.notices.empty()) j["notices"] = words.notices;
@@ -306,12 +300,20 @@ struct MotionServer::Impl {
     const std::string session = R"(/api/sessions/([0-9a-f]{1,64}))";
     http.Get("/api/health", [this](const httplib::Request&, httplib::Response& res) {
       const FrontDoorStats f = front.stats();
-      send_json(res, 200, {{"status", "ok"}, {"running", gate.running()}, {"waiting", gate.waiting()},
-                           {"sessions", sessions.size()},
-                           {"http", {{"connections", f.connections}, {"workers", f.workers}, {"busy", f.busy},
-                                     {"waiting", f.waiting}, {"answered", f.answered},
-                                     {"refused_busy", f.refused_busy}, {"refused_malformed", f.refused_malformed},
-                                     {"timed_out", f.timed_out}}}});
+      send_json(res, 200,
+                {{"status", "ok"},
+                 {"running", gate.running()},
+                 {"waiting", gate.waiting()},
+                 {"sessions", sessions.size()},
+                 {"http",
+                  {{"connections", f.connections},
+                   {"workers", f.workers},
+                   {"busy", f.busy},
+                   {"waiting", f.waiting},
+                   {"answered", f.answered},
+                   {"refused_busy", f.refused_busy},
+                   {"refused_malformed", f.refused_malformed},
+                   {"timed_out", f.timed_out}}}});
     });
     http.Get("/api/model", [this](const httplib::Request&, httplib::Response& res) {
       guarded(res, [&] { send_json(res, 200, model_info()); });
@@ -336,8 +338,8 @@ struct MotionServer::Impl {
     });
     http.Delete(session, [this](const httplib::Request& req, httplib::Response& res) {
       guarded(res, [&] {
-        if (!sessions.remove(req.matches[1])) throw HttpError(404, "unknown or expired session '" +
-                                                                       std::string(req.matches[1]) + "'");
+        if (!sessions.remove(req.matches[1]))
+          throw HttpError(404, "unknown or expired session '" + std::string(req.matches[1]) + "'");
         res.status = 204;
       });
     });
@@ -365,16 +367,16 @@ struct MotionServer::Impl {
       fail_input("--web-root " + options.web_root, "not a readable folder");
     }
     // Errors httplib answers by itself (unknown path, body too large, ...) get a JSON body too.
-    http.set_error_handler(httplib::Server::HandlerWithResponse([this](const httplib::Request& req,
-                                                                       httplib::Response& res) {
-      if (!res.body.empty()) return httplib::Server::HandlerResponse::Unhandled;
-      std::string message = "HTTP " + std::to_string(res.status);
-      if (res.status == 404) message = "no such endpoint: " + req.method + " " + req.path;
-      if (res.status == 413)
-        message = "request body larger than " + std::to_string(options.limits.max_body_bytes) + " bytes";
-      send_error(res, res.status, message);
-      return httplib::Server::HandlerResponse::Handled;
-    }));
+    http.set_error_handler(
+        httplib::Server::HandlerWithResponse([this](const httplib::Request& req, httplib::Response& res) {
+          if (!res.body.empty()) return httplib::Server::HandlerResponse::Unhandled;
+          std::string message = "HTTP " + std::to_string(res.status);
+          if (res.status == 404) message = "no such endpoint: " + req.method + " " + req.path;
+          if (res.status == 413)
+            message = "request body larger than " + std::to_string(options.limits.max_body_bytes) + " bytes";
+          send_error(res, res.status, message);
+          return httplib::Server::HandlerResponse::Handled;
+        }));
     http.set_exception_handler([](const httplib::Request&, httplib::Response& res, std::exception_ptr ep) {
       std::string what = "unknown";
       try {

@@ -25,9 +25,9 @@ class MotionServer {
 
   // Binds the socket; throws BadInput naming host:port when that fails. Returns the port.
   int bind();
-  void listen();  // serves until stop(); bind() first
-  void start();   // bind() + listen() on a background thread (tests)
-  void stop();    // from any thread; ends open event streams
+  void listen();         // serves until stop(); bind() first
+  void start();          // bind() + listen() on a background thread (tests)
+  void stop();           // from any thread; ends open event streams
   bool running() const;  // listen() is serving
   int port() const;
 

@@ -32,11 +32,11 @@ Continuation continue_canvas(X0Predictor& model, const ReverseProcess& reverse, 
   const int r = options.revise_frames, k = options.inpaint_frames, h = model.past_frames();
   check_input(r >= 0 && k >= 0, "continuation", "revise and inpaint frames must be >= 0");
   check_input(T - r >= std::max(k, 1), "continuation",
-              "the motion so far (" + std::to_string(T) + " frames) is too short to revise " +
-                  std::to_string(r) + " frames and inpaint " + std::to_string(k));
+              "the motion so far (" + std::to_string(T) + " frames) is too short to revise " + std::to_string(r) +
+                  " frames and inpaint " + std::to_string(k));
   const torch::Tensor kept = canvas.narrow(0, 0, T - r);  // frames that stay as they are
   const torch::Tensor past = options.use_past && h > 0 ? last_frames(kept, h) : torch::Tensor();  // X^h
-  const torch::Tensor known = k > 0 ? last_frames(kept, k) : torch::Tensor();  // X^ref's known part
+  const torch::Tensor known = k > 0 ? last_frames(kept, k) : torch::Tensor();                     // X^ref's known part
   const torch::Tensor shown = r > 0 ? canvas.narrow(0, T - r, r).unsqueeze(0) : torch::Tensor();
   const torch::Tensor w = r > 0 ? revision_weights(r, canvas.options()) : torch::Tensor();
 

@@ -27,10 +27,10 @@ struct ContinuationOptions {
 };
 
 struct Continuation {
-  torch::Tensor canvas;           // [T - r + r + L, D]: the old canvas, its last r frames revised, then L new
-  int first_changed_frame = 0;    // T - r (T for the first segment: 0)
-  torch::Tensor known_frames;     // [k, D] the canvas frames inpainted from (undefined if none)
-  torch::Tensor inpainted_prefix; // [k, D] the final sample's first k frames, == known_frames (Eq. 8)
+  torch::Tensor canvas;            // [T - r + r + L, D]: the old canvas, its last r frames revised, then L new
+  int first_changed_frame = 0;     // T - r (T for the first segment: 0)
+  torch::Tensor known_frames;      // [k, D] the canvas frames inpainted from (undefined if none)
+  torch::Tensor inpainted_prefix;  // [k, D] the final sample's first k frames, == known_frames (Eq. 8)
 };
 
 // `canvas`: [T, D] normalised features so far (T = 0 or undefined: the first segment, no past).

@@ -6,9 +6,9 @@
 namespace pcmdm {
 
 struct ServeLimits {
-  size_t max_body_bytes = 64 * 1024;    // 413 beyond
+  size_t max_body_bytes = 64 * 1024;  // 413 beyond
   size_t max_prompt_chars = 300;
-  int max_prompts_per_request = 16;     // POST /api/generate
+  int max_prompts_per_request = 16;  // POST /api/generate
   int max_segments_per_session = 64;
   int max_sessions = 64;                // 429 beyond (after expiring idle ones)
   double session_idle_seconds = 1800;   // a session untouched this long is dropped
@@ -22,12 +22,12 @@ struct ServeLimits {
   int max_transition_frames = 30;
 
   // Connections (serve/http_front_door.h): every request is read in full before a worker sees it.
-  int http_workers = 0;                   // threads answering requests; 0: 8 + event streams + running + queued jobs
-  int max_waiting_requests = 256;         // complete requests waiting for a free worker; 503 beyond
-  int max_connections = 1024;             // open connections; 503 at once beyond
-  double request_timeout_seconds = 10;    // from a request's first byte to its last; 408 beyond
-  double idle_connection_seconds = 5;     // a connection waiting for its next request is closed after this
-  int retry_after_seconds = 1;            // the Retry-After header of every 503
+  int http_workers = 0;                 // threads answering requests; 0: 8 + event streams + running + queued jobs
+  int max_waiting_requests = 256;       // complete requests waiting for a free worker; 503 beyond
+  int max_connections = 1024;           // open connections; 503 at once beyond
+  double request_timeout_seconds = 10;  // from a request's first byte to its last; 408 beyond
+  double idle_connection_seconds = 5;   // a connection waiting for its next request is closed after this
+  int retry_after_seconds = 1;          // the Retry-After header of every 503
 };
 
 }  // namespace pcmdm

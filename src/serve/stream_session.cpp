@@ -66,8 +66,8 @@ int StreamSession::check_append(const MotionModel& model, const Prompt& prompt, 
   std::lock_guard<std::mutex> lock(mutex_);
   const int index = int(prompts_.size());
   if (index >= limits.max_segments_per_session)
-    throw HttpError(409, "session " + id_ + " already has " + std::to_string(index) +
-                             " segments, the most one session may have");
+    throw HttpError(
+        409, "session " + id_ + " already has " + std::to_string(index) + " segments, the most one session may have");
   const int n = frames_for(model, prompt, index);
   check_words(model, prompt.text);
   if (index == 0) return n;

@@ -27,9 +27,9 @@
 namespace pcmdm {
 
 struct SegmentJoin {
-  int inpainted_frames = 0;   // k
+  int inpainted_frames = 0;       // k
   double max_abs_difference = 0;  // |inpainted prefix - known frames|, normalised units (Eq. 8: 0)
-  int revised_frames = 0;     // r frames of the previous segment revised by this one
+  int revised_frames = 0;         // r frames of the previous segment revised by this one
 };
 
 class StreamSession {
@@ -66,13 +66,13 @@ class StreamSession {
   SessionSettings settings_;
   GaussianDiffusion diffusion_;
   std::unique_ptr<ReverseProcess> reverse_;
-  NoiseSource noise_;  // one stream of draws for the whole session, as a sampler over the stream
+  NoiseSource noise_;         // one stream of draws for the whole session, as a sampler over the stream
   mutable std::mutex mutex_;  // guards everything below
   torch::Tensor canvas_;      // [T, D] normalised features
   std::vector<Prompt> prompts_;
   std::vector<int> n_frames_;
   std::vector<SegmentJoin> joins_;
-  GeneratedMotion motion_;    // derived from canvas_
+  GeneratedMotion motion_;  // derived from canvas_
   std::chrono::steady_clock::time_point last_used_;
   std::atomic<bool> busy_{false};
   EventLog events_;

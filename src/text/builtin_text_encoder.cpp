@@ -3,22 +3,13 @@
 #include <cmath>
 
 #include "text/safetensors_torch.h"
+#include "text/sinusoidal_positions.h"
 #include "util/error.h"
 
 namespace pcmdm {
 namespace {
 
 constexpr const char* kMetadataKey = "pcmdm.text_encoder";
-
-// PE(i, 2k) = sin(i / 10000^(2k/d)), PE(i, 2k+1) = cos(i / 10000^(2k/d)) (Vaswani et al.)
-torch::Tensor sinusoidal_positions(int64_t length, int64_t d) {
-  torch::Tensor pos = torch::arange(length, torch::kDouble).unsqueeze(1);
-  torch::Tensor freq = torch::exp(torch::arange(0, d, 2, torch::kDouble) * (-std::log(10000.0) / double(d)));
-  torch::Tensor pe = torch::zeros({length, d}, torch::kDouble);
-  pe.index_put_({torch::indexing::Slice(), torch::indexing::Slice(0, d, 2)}, torch::sin(pos * freq));
-  pe.index_put_({torch::indexing::Slice(), torch::indexing::Slice(1, d, 2)}, torch::cos(pos * freq));
-  return pe.to(torch::kFloat);
-}
 
 int positive_int(const nlohmann::json& j, const char* key, int fallback, const std::string& where) {
   if (!j.contains(key)) return fallback;
@@ -43,8 +34,8 @@ BuiltinTextEncoderConfig BuiltinTextEncoderConfig::from_json(const nlohmann::jso
   c.ff_dim = positive_int(j, "ff_dim", c.ff_dim, where);
   c.dim = positive_int(j, "dim", c.dim, where);
   if (j.contains("dropout")) {
-    check_input(j["dropout"].is_number() && j["dropout"].get<double>() >= 0 && j["dropout"].get<double>() < 1,
-                where, "text encoder \"dropout\" must be a number in [0, 1)");
+    check_input(j["dropout"].is_number() && j["dropout"].get<double>() >= 0 && j["dropout"].get<double>() < 1, where,
+                "text encoder \"dropout\" must be a number in [0, 1)");
     c.dropout = j["dropout"].get<double>();
   }
   check_input(c.word_dim % 2 == 0, where, "text encoder \"word_dim\" must be even (sinusoidal positions)");
@@ -58,15 +49,16 @@ BuiltinTextEncoderImpl::BuiltinTextEncoderImpl(const BuiltinTextEncoderConfig& c
     : config_(config), tokenizer_(std::move(tokenizer)) {
   config_ = BuiltinTextEncoderConfig::from_json(config.to_json(), "text encoder config");  // validates
   word_embedding_ = register_module(
-      "word_embedding", torch::nn::Embedding(torch::nn::EmbeddingOptions(tokenizer_.vocab_size(), config_.word_dim)
-                                                 .padding_idx(WordTokenizer::kPad)));
+      "word_embedding",
+      torch::nn::Embedding(
+          torch::nn::EmbeddingOptions(tokenizer_.vocab_size(), config_.word_dim).padding_idx(WordTokenizer::kPad)));
   positions_ = register_buffer("positions", sinusoidal_positions(tokenizer_.max_words(), config_.word_dim));
   auto layer = torch::nn::TransformerEncoderLayerOptions(config_.word_dim, config_.num_heads)
                    .dim_feedforward(config_.ff_dim)
                    .dropout(config_.dropout)
                    .activation(torch::kGELU);
-  encoder_ = register_module("encoder", torch::nn::TransformerEncoder(
-                                            torch::nn::TransformerEncoderOptions(layer, config_.num_layers)));
+  encoder_ = register_module(
+      "encoder", torch::nn::TransformerEncoder(torch::nn::TransformerEncoderOptions(layer, config_.num_layers)));
   out_proj_ = register_module("out_proj", torch::nn::Linear(config_.word_dim, config_.dim));
 }
 

@@ -21,8 +21,9 @@ std::unique_ptr<ClipTextEncoder> ClipTextEncoder::load(const std::string& weight
   std::error_code ec;
   const bool is_dir = fs::is_directory(weights, ec);
   const std::string weights_file = is_dir ? (fs::path(weights) / "model.safetensors").string() : weights;
-  const std::string tokenizer_path =
-      !tokenizer.empty() ? tokenizer : is_dir ? weights : fs::path(weights).parent_path().string();
+  const std::string tokenizer_path = !tokenizer.empty() ? tokenizer
+                                     : is_dir           ? weights
+                                                        : fs::path(weights).parent_path().string();
   ClipTokenizer tok = ClipTokenizer::load(tokenizer_path.empty() ? "." : tokenizer_path);
   ClipTextModel model = load_clip_text_model(weights_file);
   model->to(device);

@@ -7,6 +7,7 @@
 #include "text/safetensors_torch.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
+#include "util/json_file.h"
 
 namespace pcmdm {
 namespace {
@@ -17,8 +18,8 @@ std::string layer_name(int64_t i) { return "text_model.encoder.layers." + std::t
 
 const SafeTensor& matrix(const SafeTensorsFile& w, const std::string& name, const std::string& where) {
   const SafeTensor& t = w.at(name, where);
-  check_input(t.shape.size() == 2, where, "tensor '" + name + "' must be a matrix, has " +
-                                              std::to_string(t.shape.size()) + " dimensions");
+  check_input(t.shape.size() == 2, where,
+              "tensor '" + name + "' must be a matrix, has " + std::to_string(t.shape.size()) + " dimensions");
   return t;
 }
 
@@ -97,8 +98,7 @@ torch::Tensor ClipTextModelImpl::hidden_states(const torch::Tensor& ids) {
                   std::to_string(config_.context_length));
   torch::Tensor positions = torch::arange(L, ids.options());
   torch::Tensor x = token_embedding_(ids) + position_embedding_(positions).unsqueeze(0);
-  torch::Tensor causal_mask =
-      torch::full({L, L}, -std::numeric_limits<float>::infinity(), x.options()).triu(1);
+  torch::Tensor causal_mask = torch::full({L, L}, -std::numeric_limits<float>::infinity(), x.options()).triu(1);
   for (auto& layer : layers_) x = layer->forward(x, causal_mask);
   return final_layer_norm_(x);
 }
@@ -128,8 +128,8 @@ ClipTextConfig clip_text_config_from_weights(const SafeTensorsFile& w, const std
 
   const nlohmann::json tc = text_config_of(hf_config);
   if (tc.contains("num_attention_heads")) {
-    check_input(tc["num_attention_heads"].is_number_integer() && tc["num_attention_heads"].get<int64_t>() > 0,
-                where, "config \"num_attention_heads\" must be a positive integer");
+    check_input(tc["num_attention_heads"].is_number_integer() && tc["num_attention_heads"].get<int64_t>() > 0, where,
+                "config \"num_attention_heads\" must be a positive integer");
     c.num_heads = tc["num_attention_heads"].get<int64_t>();
   }
   if (tc.contains("layer_norm_eps") && tc["layer_norm_eps"].is_number()) c.layer_norm_eps = tc["layer_norm_eps"];
@@ -139,9 +139,9 @@ ClipTextConfig clip_text_config_from_weights(const SafeTensorsFile& w, const std
                 "config \"hidden_act\" must be \"quick_gelu\" or \"gelu\", found " + tc["hidden_act"].dump());
     c.quick_gelu = act == "quick_gelu";
   }
-  check_input(c.width % c.num_heads == 0, where,
-              "width " + std::to_string(c.width) + " is not divisible by " + std::to_string(c.num_heads) +
-                  " attention heads");
+  check_input(
+      c.width % c.num_heads == 0, where,
+      "width " + std::to_string(c.width) + " is not divisible by " + std::to_string(c.num_heads) + " attention heads");
   return c;
 }
 
@@ -152,11 +152,7 @@ ClipTextModel load_clip_text_model(const std::string& path, int64_t num_heads) {
   nlohmann::json hf_config = nullptr;
   const std::string config_path = (std::filesystem::path(path).parent_path() / "config.json").string();
   if (file_exists(config_path)) {
-    try {
-      hf_config = nlohmann::json::parse(read_file(config_path));
-    } catch (const nlohmann::json::exception& e) {
-      fail_input(config_path, std::string("not valid JSON: ") + e.what());
-    }
+    hf_config = read_json_file(config_path);
   }
   if (num_heads > 0) {
     hf_config = text_config_of(hf_config);

@@ -14,6 +14,7 @@
 
 #include "util/atomic_file.h"
 #include "util/error.h"
+#include "util/json_file.h"
 
 namespace pcmdm {
 namespace {
@@ -91,8 +92,7 @@ char32_t wide_to_lower(char32_t c) { return c > 0xffff ? c : char32_t(towlower(w
 
 bool is_space(char32_t c) {
   return (c >= 0x09 && c <= 0x0d) || (c >= 0x1c && c <= 0x20) || c == 0x85 || c == 0xa0 || c == 0x1680 ||
-         (c >= 0x2000 && c <= 0x200a) || c == 0x2028 || c == 0x2029 || c == 0x202f || c == 0x205f ||
-         c == 0x3000;
+         (c >= 0x2000 && c <= 0x200a) || c == 0x2028 || c == 0x2029 || c == 0x202f || c == 0x205f || c == 0x3000;
 }
 
 // \p{N} for ASCII exactly; beyond, the common number blocks (Latin-1 superscripts and fractions,
@@ -132,8 +132,8 @@ std::string html_unescape(const std::string& s) {
         if (name.size() >= 2 && name[0] == '#') {
           const bool hex = name[1] == 'x' || name[1] == 'X';
           const std::string digits = name.substr(hex ? 2 : 1);
-          if (!digits.empty() && digits.find_first_not_of(hex ? "0123456789abcdefABCDEF" : "0123456789") ==
-                                     std::string::npos) {
+          if (!digits.empty() &&
+              digits.find_first_not_of(hex ? "0123456789abcdefABCDEF" : "0123456789") == std::string::npos) {
             const unsigned long cp = std::stoul(digits, nullptr, hex ? 16 : 10);
             if (cp > 0 && cp < 0x110000) replacement = encode_utf8(char32_t(cp));
           }
@@ -159,7 +159,9 @@ std::string html_unescape(const std::string& s) {
 const std::vector<std::pair<int, char32_t>>& byte_symbols() {
   static const std::vector<std::pair<int, char32_t>> table = [] {
     std::vector<std::pair<int, char32_t>> t;
-    auto printable = [](int b) { return (b >= '!' && b <= '~') || (b >= 0xa1 && b <= 0xac) || (b >= 0xae && b <= 0xff); };
+    auto printable = [](int b) {
+      return (b >= '!' && b <= '~') || (b >= 0xa1 && b <= 0xac) || (b >= 0xae && b <= 0xff);
+    };
     for (int b = 0; b < 256; ++b)
       if (printable(b)) t.emplace_back(b, char32_t(b));
     int n = 0;
@@ -207,9 +209,9 @@ std::vector<std::string> merge_lines(const std::string& text, const std::string&
     std::istringstream parts(line);
     std::string a, b, extra;
     parts >> a >> b;
-    check_input(!a.empty() && !b.empty() && !(parts >> extra), where,
-                "line " + std::to_string(merges.size() + 2) + ": expected a merge \"first second\", found '" +
-                    line + "'");
+    check_input(
+        !a.empty() && !b.empty() && !(parts >> extra), where,
+        "line " + std::to_string(merges.size() + 2) + ": expected a merge \"first second\", found '" + line + "'");
     merges.push_back(a + " " + b);
   }
   check_input(!merges.empty(), where, "no merges found");
@@ -218,8 +220,8 @@ std::vector<std::string> merge_lines(const std::string& text, const std::string&
 
 }  // namespace
 
-ClipTokenizer::ClipTokenizer(std::unordered_map<std::string, int64_t> encoder,
-                             const std::vector<std::string>& merges, const std::string& where)
+ClipTokenizer::ClipTokenizer(std::unordered_map<std::string, int64_t> encoder, const std::vector<std::string>& merges,
+                             const std::string& where)
     : encoder_(std::move(encoder)), where_(where) {
   for (size_t i = 0; i < merges.size(); ++i) ranks_.emplace(merges[i], int(i));
   for (const std::string& special : {kStartToken, kEndToken})
@@ -242,12 +244,7 @@ ClipTokenizer ClipTokenizer::from_bpe_file(const std::string& path) {
 }
 
 ClipTokenizer ClipTokenizer::from_hugging_face(const std::string& vocab_json, const std::string& merges_txt) {
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(read_file(vocab_json));
-  } catch (const nlohmann::json::exception& e) {
-    fail_input(vocab_json, std::string("not valid JSON: ") + e.what());
-  }
+  nlohmann::json j = read_json_file(vocab_json);
   check_input(j.is_object(), vocab_json, "expected an object mapping tokens to ids");
   std::unordered_map<std::string, int64_t> encoder;
   for (const auto& [token, id] : j.items()) {
@@ -299,9 +296,8 @@ std::vector<std::string> ClipTokenizer::pre_tokenize(const std::string& cleaned)
   std::vector<std::string> tokens;
   for (size_t i = 0; i < s.size();) {
     size_t end = i;
-    for (const std::string& literal : {kStartToken, kEndToken, std::string("'s"), std::string("'t"),
-                                       std::string("'re"), std::string("'ve"), std::string("'m"),
-                                       std::string("'ll"), std::string("'d")})
+    for (const std::string& literal : {kStartToken, kEndToken, std::string("'s"), std::string("'t"), std::string("'re"),
+                                       std::string("'ve"), std::string("'m"), std::string("'ll"), std::string("'d")})
       if (end == i && starts_with(i, literal)) end = i + literal.size();
     if (end == i && is_letter(s[i])) {
       while (end < s.size() && is_letter(s[end])) ++end;

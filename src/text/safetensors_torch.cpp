@@ -11,9 +11,9 @@ namespace {
 
 const std::map<std::string, torch::Dtype>& dtype_table() {
   static const std::map<std::string, torch::Dtype> table = {
-      {"F32", torch::kFloat},    {"F64", torch::kDouble}, {"F16", torch::kHalf},  {"BF16", torch::kBFloat16},
-      {"I64", torch::kLong},     {"I32", torch::kInt},    {"I16", torch::kShort}, {"I8", torch::kChar},
-      {"U8", torch::kByte},      {"BOOL", torch::kBool}};
+      {"F32", torch::kFloat}, {"F64", torch::kDouble}, {"F16", torch::kHalf},  {"BF16", torch::kBFloat16},
+      {"I64", torch::kLong},  {"I32", torch::kInt},    {"I16", torch::kShort}, {"I8", torch::kChar},
+      {"U8", torch::kByte},   {"BOOL", torch::kBool}};
   return table;
 }
 
@@ -51,7 +51,8 @@ SafeTensor from_tensor(const torch::Tensor& t) {
   SafeTensor out;
   for (const auto& [name, dtype] : dtype_table())
     if (dtype == c.scalar_type()) out.dtype = name;
-  if (out.dtype.empty()) fail_internal(std::string("from_tensor: no safetensors dtype for ") + std::string(c10::toString(c.scalar_type())));
+  if (out.dtype.empty())
+    fail_internal(std::string("from_tensor: no safetensors dtype for ") + std::string(c10::toString(c.scalar_type())));
   out.shape.assign(c.sizes().begin(), c.sizes().end());
   out.data.resize(size_t(c.numel() * c.element_size()));
   if (!out.data.empty()) std::memcpy(out.data.data(), c.data_ptr(), out.data.size());
@@ -73,9 +74,9 @@ void load_module_state(torch::nn::Module& module, const SafeTensorsFile& file, c
     expected.insert(key);
     const SafeTensor& stored = file.at(key, where);
     const std::vector<int64_t> want(target.sizes().begin(), target.sizes().end());
-    check_input(stored.shape == want, where,
-                "tensor '" + key + "' has shape " + shape_text(stored.shape) + ", the model expects " +
-                    shape_text(want));
+    check_input(
+        stored.shape == want, where,
+        "tensor '" + key + "' has shape " + shape_text(stored.shape) + ", the model expects " + shape_text(want));
     target.copy_(to_tensor(stored, where + ": tensor '" + key + "'"));
   }
   if (!strict) return;

@@ -40,8 +40,10 @@ bool mostly_a_verb(const WordNet& wordnet, const std::string& word) {
   for (WordPos pos : kAllWordPos)
     for (const auto& base : wordnet.base_forms(word, pos)) {
       const int n = wordnet.tagged_senses(base, pos);
-      if (pos == WordPos::Verb) verb = std::max(verb, n);
-      else other = std::max(other, n);
+      if (pos == WordPos::Verb)
+        verb = std::max(verb, n);
+      else
+        other = std::max(other, n);
     }
   return verb >= other && verb >= 0;
 }
@@ -81,7 +83,8 @@ WordBridge::WordBridge(std::vector<std::string> vocabulary, std::shared_ptr<cons
       body_part = body_part || wordnet_->synset(WordPos::Noun, senses[0]).lex_file == kNounBody;
     }
     bool action = false;
-    for (const auto& base : adjective || body_part ? std::vector<std::string>{} : wordnet_->base_forms(w, WordPos::Verb)) {
+    for (const auto& base :
+         adjective || body_part ? std::vector<std::string>{} : wordnet_->base_forms(w, WordPos::Verb)) {
       if (names_action(*wordnet_, base)) {
         add_unique(words_.actions, base);
         action = true;
@@ -164,7 +167,8 @@ WordBridge::Reading WordBridge::read_word(const std::string& word) const {
     // Keep a third-person -s: "strolls" -> "walks" when the model knows that form.
     for (const char* s : {"s", "es"}) {
       const std::string suffix = s;
-      const bool inflected = word.size() > suffix.size() && word.compare(word.size() - suffix.size(), suffix.size(), suffix) == 0 &&
+      const bool inflected = word.size() > suffix.size() &&
+                             word.compare(word.size() - suffix.size(), suffix.size(), suffix) == 0 &&
                              wordnet_->has(word.substr(0, word.size() - suffix.size()), WordPos::Verb);
       if (inflected && known(r.as + suffix)) {
         r.as += suffix;
@@ -196,8 +200,9 @@ PromptReading WordBridge::read(const std::string& prompt) const {
         changed = true;
         break;
       case Reading::Kind::Dropped:
-        out.notices.push_back("'" + w + "' dropped (" +
-                              (is_function_word(w) ? "a word the model has not learned" : "no word the model knows is close") + ")");
+        out.notices.push_back(
+            "'" + w + "' dropped (" +
+            (is_function_word(w) ? "a word the model has not learned" : "no word the model knows is close") + ")");
         changed = true;
         break;
       case Reading::Kind::Unreadable:

@@ -6,6 +6,7 @@
 #include "text/word_split.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
+#include "util/json_file.h"
 
 namespace pcmdm {
 namespace {
@@ -110,12 +111,7 @@ WordTokenizer WordTokenizer::from_json(const nlohmann::json& j, const std::strin
 void WordTokenizer::save(const std::string& path) const { write_file_atomic(path, to_json().dump(1) + "\n"); }
 
 WordTokenizer WordTokenizer::load(const std::string& path) {
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(read_file(path));
-  } catch (const nlohmann::json::exception& e) {
-    fail_input(path, std::string("not valid JSON: ") + e.what());
-  }
+  nlohmann::json j = read_json_file(path);
   return from_json(j, path);
 }
 

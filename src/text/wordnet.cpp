@@ -16,10 +16,15 @@ int pos_index(WordPos pos) { return int(pos); }
 
 WordPos pos_from_letter(char c, const std::string& where) {
   switch (c) {
-    case 'n': return WordPos::Noun;
-    case 'v': return WordPos::Verb;
-    case 'a': case 's': return WordPos::Adjective;  // 's': adjective satellite, stored in data.adj
-    case 'r': return WordPos::Adverb;
+    case 'n':
+      return WordPos::Noun;
+    case 'v':
+      return WordPos::Verb;
+    case 'a':
+    case 's':
+      return WordPos::Adjective;  // 's': adjective satellite, stored in data.adj
+    case 'r':
+      return WordPos::Adverb;
   }
   fail_input(where, std::string("unknown part of speech '") + c + "'");
 }
@@ -38,8 +43,10 @@ std::string_view find_line(const std::string& file, const std::string& key) {
     const std::string_view word = line.substr(0, line.find(' '));
     const int c = word.compare(key);
     if (c == 0 && !line.empty() && line[0] != ' ') return line;
-    if (c < 0 || (!line.empty() && line[0] == ' ')) lo = end + 1;
-    else hi = start;
+    if (c < 0 || (!line.empty() && line[0] == ' '))
+      lo = end + 1;
+    else
+      hi = start;
   }
   return {};
 }
@@ -62,9 +69,9 @@ struct Rule {
   const char* suffix;
   const char* ending;
 };
-const Rule kNounRules[] = {{"s", ""},     {"ses", "s"},   {"xes", "x"},   {"zes", "z"},
+const Rule kNounRules[] = {{"s", ""},      {"ses", "s"},   {"xes", "x"},   {"zes", "z"},
                            {"ches", "ch"}, {"shes", "sh"}, {"men", "man"}, {"ies", "y"}};
-const Rule kVerbRules[] = {{"s", ""},  {"ies", "y"}, {"es", "e"},  {"es", ""},
+const Rule kVerbRules[] = {{"s", ""},   {"ies", "y"}, {"es", "e"},  {"es", ""},
                            {"ed", "e"}, {"ed", ""},   {"ing", "e"}, {"ing", ""}};
 const Rule kAdjRules[] = {{"er", ""}, {"est", ""}, {"er", "e"}, {"est", "e"}};
 
@@ -86,8 +93,8 @@ WordNet WordNet::open(const std::string& dir) {
   for (WordPos pos : kAllWordPos) {
     const std::string index = dir + "/index." + word_pos_name(pos);
     check_input(file_exists(index) && file_exists(dir + "/data." + word_pos_name(pos)), dir,
-                "no WordNet database here (index." + std::string(word_pos_name(pos)) +
-                    " or data." + word_pos_name(pos) + " missing; Debian: apt-get install wordnet-base)");
+                "no WordNet database here (index." + std::string(word_pos_name(pos)) + " or data." +
+                    word_pos_name(pos) + " missing; Debian: apt-get install wordnet-base)");
     wn.index_[pos_index(pos)] = read_file(index);
     const std::string exc = dir + "/" + word_pos_name(pos) + ".exc";
     if (file_exists(exc)) wn.exceptions_[pos_index(pos)] = read_file(exc);
@@ -138,10 +145,17 @@ std::vector<std::string> WordNet::base_forms(const std::string& word, WordPos po
   const Rule* rules = nullptr;
   size_t n = 0;
   switch (pos) {
-    case WordPos::Noun: rules = kNounRules, n = std::size(kNounRules); break;
-    case WordPos::Verb: rules = kVerbRules, n = std::size(kVerbRules); break;
-    case WordPos::Adjective: rules = kAdjRules, n = std::size(kAdjRules); break;
-    case WordPos::Adverb: break;
+    case WordPos::Noun:
+      rules = kNounRules, n = std::size(kNounRules);
+      break;
+    case WordPos::Verb:
+      rules = kVerbRules, n = std::size(kVerbRules);
+      break;
+    case WordPos::Adjective:
+      rules = kAdjRules, n = std::size(kAdjRules);
+      break;
+    case WordPos::Adverb:
+      break;
   }
   for (size_t i = 0; i < n; ++i) {
     const std::string suffix = rules[i].suffix;

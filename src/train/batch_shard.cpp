@@ -6,21 +6,19 @@ namespace pcmdm {
 
 RowRange shard_rows(int64_t rows, int rank, int world_size) {
   if (world_size < 1 || rank < 0 || rank >= world_size || rows % world_size != 0)
-    fail_internal("shard_rows: " + std::to_string(rows) + " rows over " + std::to_string(world_size) +
-                  " ranks (rank " + std::to_string(rank) + ")");
+    fail_internal("shard_rows: " + std::to_string(rows) + " rows over " + std::to_string(world_size) + " ranks (rank " +
+                  std::to_string(rank) + ")");
   const int64_t per_rank = rows / world_size;
   return {rank * per_rank, (rank + 1) * per_rank};
 }
 
-StepShard shard_step(const TrainingSet& set, const BatchPlan& plan, const StepDraws& global, int rank,
-                     int world_size) {
+StepShard shard_step(const TrainingSet& set, const BatchPlan& plan, const StepDraws& global, int rank, int world_size) {
   const RowRange rows = shard_rows(plan.rows(), rank, world_size);
   StepShard s;
   s.batch = set.materialise(plan, rows.begin, rows.end);
   // Pair rows are in row order, so this rank's pairs are one run of the global pair list.
   int64_t pair_begin = 0;
-  while (pair_begin < int64_t(plan.pair_rows.size()) && plan.pair_rows[size_t(pair_begin)] < rows.begin)
-    ++pair_begin;
+  while (pair_begin < int64_t(plan.pair_rows.size()) && plan.pair_rows[size_t(pair_begin)] < rows.begin) ++pair_begin;
   const int64_t pairs = s.batch.second.rows(), global_pairs = int64_t(plan.pair_rows.size());
 
   s.draws.torch_seed = global.torch_seed;

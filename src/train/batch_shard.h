@@ -21,14 +21,13 @@ struct RowRange {
 RowRange shard_rows(int64_t rows, int rank, int world_size);
 
 struct StepShard {
-  TrainBatch batch;           // this rank's rows (on the CPU)
-  StepDraws draws;            // their t, text dropout and noise (the noise on its device)
-  double second_weight = 1;   // P_r W / P, 0 without pairs
+  TrainBatch batch;          // this rank's rows (on the CPU)
+  StepDraws draws;           // their t, text dropout and noise (the noise on its device)
+  double second_weight = 1;  // P_r W / P, 0 without pairs
 };
 
 // `global` holds the draws of the whole batch, its noise included: noise_first [B, T1, D] and
 // noise_second [P, T2, D] with T1, T2 the longest segments of the plan.
-StepShard shard_step(const TrainingSet& set, const BatchPlan& plan, const StepDraws& global, int rank,
-                     int world_size);
+StepShard shard_step(const TrainingSet& set, const BatchPlan& plan, const StepDraws& global, int rank, int world_size);
 
 }  // namespace pcmdm

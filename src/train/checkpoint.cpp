@@ -21,8 +21,7 @@ int64_t step_of(const std::string& filename) {
       filename.compare(filename.size() - s, s, kSuffix) != 0)
     return -1;
   const std::string digits = filename.substr(p, filename.size() - p - s);
-  if (digits.empty() || digits.size() > 15 || !std::all_of(digits.begin(), digits.end(), ::isdigit))
-    return -1;
+  if (digits.empty() || digits.size() > 15 || !std::all_of(digits.begin(), digits.end(), ::isdigit)) return -1;
   return std::stoll(digits);
 }
 
@@ -51,10 +50,9 @@ std::vector<std::string> list_checkpoints(const std::string& run_dir) {
 }
 
 SafeTensorsFile make_checkpoint(const torch::nn::Module& denoiser, const torch::nn::Module& text,
-                                const AdamW& optimizer, const TrainProgress& progress,
-                                const RunConfig& config, const std::vector<float>& mean,
-                                const std::vector<float>& std, const torch::nn::Module* ema_denoiser,
-                                const torch::nn::Module* ema_text) {
+                                const AdamW& optimizer, const TrainProgress& progress, const RunConfig& config,
+                                const std::vector<float>& mean, const std::vector<float>& std,
+                                const torch::nn::Module* ema_denoiser, const torch::nn::Module* ema_text) {
   SafeTensorsFile f = module_state(denoiser, "denoiser.");
   for (auto& [name, t] : module_state(text, "text.").tensors) f.tensors[name] = std::move(t);
   if (ema_denoiser != nullptr && ema_text != nullptr) {
@@ -108,9 +106,8 @@ RunConfig checkpoint_config(const SafeTensorsFile& checkpoint, const std::string
   return RunConfig::from_json(j, where);
 }
 
-void restore_checkpoint(const SafeTensorsFile& checkpoint, const std::string& where,
-                        torch::nn::Module& denoiser, torch::nn::Module& text, AdamW& optimizer,
-                        TrainProgress& progress) {
+void restore_checkpoint(const SafeTensorsFile& checkpoint, const std::string& where, torch::nn::Module& denoiser,
+                        torch::nn::Module& text, AdamW& optimizer, TrainProgress& progress) {
   load_module_state(denoiser, checkpoint, where, "denoiser.");
   load_module_state(text, checkpoint, where, "text.");
   optimizer.state().clear();
@@ -120,8 +117,7 @@ void restore_checkpoint(const SafeTensorsFile& checkpoint, const std::string& wh
     AdamWParamState s;
     s.step = checkpoint.at(key + ".step", where).as_int64().at(0);
     s.exp_avg = to_tensor(checkpoint.at(key + ".exp_avg", where), where).to(p.device(), p.scalar_type());
-    s.exp_avg_sq =
-        to_tensor(checkpoint.at(key + ".exp_avg_sq", where), where).to(p.device(), p.scalar_type());
+    s.exp_avg_sq = to_tensor(checkpoint.at(key + ".exp_avg_sq", where), where).to(p.device(), p.scalar_type());
     check_input(s.step >= 1 && s.exp_avg.sizes() == p.sizes() && s.exp_avg_sq.sizes() == p.sizes(), where,
                 "optimiser state of '" + name + "' does not fit the parameter");
     optimizer.state()[name] = std::move(s);

@@ -35,9 +35,9 @@ std::vector<std::string> list_checkpoints(const std::string& run_dir);
 // ema_denoiser / ema_text (optional): the moving average of the weights, stored as ema.denoiser.*
 // and ema.text.*.
 SafeTensorsFile make_checkpoint(const torch::nn::Module& denoiser, const torch::nn::Module& text,
-                                const AdamW& optimizer, const TrainProgress& progress,
-                                const RunConfig& config, const std::vector<float>& mean,
-                                const std::vector<float>& std, const torch::nn::Module* ema_denoiser = nullptr,
+                                const AdamW& optimizer, const TrainProgress& progress, const RunConfig& config,
+                                const std::vector<float>& mean, const std::vector<float>& std,
+                                const torch::nn::Module* ema_denoiser = nullptr,
                                 const torch::nn::Module* ema_text = nullptr);
 // Writes atomically, then deletes all but the newest `keep` checkpoints of the folder.
 void write_checkpoint(const std::string& run_dir, const SafeTensorsFile& checkpoint, int64_t step, int keep);
@@ -46,9 +46,8 @@ void write_checkpoint(const std::string& run_dir, const SafeTensorsFile& checkpo
 SafeTensorsFile read_checkpoint(const std::string& path);
 RunConfig checkpoint_config(const SafeTensorsFile& checkpoint, const std::string& where);
 // Copies weights, optimiser state and progress into place (modules keep their device).
-void restore_checkpoint(const SafeTensorsFile& checkpoint, const std::string& where,
-                        torch::nn::Module& denoiser, torch::nn::Module& text, AdamW& optimizer,
-                        TrainProgress& progress);
+void restore_checkpoint(const SafeTensorsFile& checkpoint, const std::string& where, torch::nn::Module& denoiser,
+                        torch::nn::Module& text, AdamW& optimizer, TrainProgress& progress);
 // The moving average into ema_denoiser / ema_text; false (nothing copied) when the checkpoint has
 // none (a run that starts its average at a resume).
 bool restore_ema(const SafeTensorsFile& checkpoint, const std::string& where, torch::nn::Module& ema_denoiser,

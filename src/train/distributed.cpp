@@ -42,9 +42,12 @@ int env_int(const char* name, int current) {
 
 const char* collective_backend_name(CollectiveBackend b) {
   switch (b) {
-    case CollectiveBackend::Auto: return "auto";
-    case CollectiveBackend::Gloo: return "gloo";
-    case CollectiveBackend::Nccl: return "nccl";
+    case CollectiveBackend::Auto:
+      return "auto";
+    case CollectiveBackend::Gloo:
+      return "gloo";
+    case CollectiveBackend::Nccl:
+      return "nccl";
   }
   return "?";
 }
@@ -59,8 +62,8 @@ CollectiveBackend parse_collective_backend(const std::string& name, const std::s
 void DistributedOptions::validate(const std::string& where) const {
   check_input(world_size >= 1, where, "the world size must be at least 1, not " + std::to_string(world_size));
   check_input(rank >= 0 && rank < world_size, where,
-              "rank " + std::to_string(rank) + " is outside 0.." + std::to_string(world_size - 1) +
-                  " (world size " + std::to_string(world_size) + ")");
+              "rank " + std::to_string(rank) + " is outside 0.." + std::to_string(world_size - 1) + " (world size " +
+                  std::to_string(world_size) + ")");
   check_input(!master_addr.empty(), where, "the master address is empty");
   check_input(master_port >= 1 && master_port <= 65535, where,
               "master port " + std::to_string(master_port) + " is outside 1..65535");
@@ -110,18 +113,14 @@ using Collectives = c10d::Backend;
 using Collectives = c10d::ProcessGroup;
 #endif
 
-std::chrono::milliseconds millis(double seconds) {
-  return std::chrono::milliseconds(int64_t(seconds * 1000.0));
-}
+std::chrono::milliseconds millis(double seconds) { return std::chrono::milliseconds(int64_t(seconds * 1000.0)); }
 
 std::string message_of(const std::exception& e) {
   if (const auto* c10 = dynamic_cast<const c10::Error*>(&e)) return c10->what_without_backtrace();
   return e.what();
 }
 
-bool is_loopback(const std::string& host) {
-  return host == "localhost" || host.rfind("127.", 0) == 0 || host == "::1";
-}
+bool is_loopback(const std::string& host) { return host == "localhost" || host.rfind("127.", 0) == 0 || host == "::1"; }
 
 }  // namespace
 
@@ -134,8 +133,8 @@ struct DataParallelGroup::Impl {
 
   std::string describe() const {
     return "rank " + std::to_string(options.rank) + " of " + std::to_string(options.world_size) + " (" +
-           collective_backend_name(backend) + ", " + options.master_addr + ":" +
-           std::to_string(options.master_port) + ")";
+           collective_backend_name(backend) + ", " + options.master_addr + ":" + std::to_string(options.master_port) +
+           ")";
   }
 
   // Runs a collective; an error (a closed connection, a timeout) becomes one clear line.
@@ -162,8 +161,7 @@ struct DataParallelGroup::Impl {
 DataParallelGroup::DataParallelGroup(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 DataParallelGroup::~DataParallelGroup() = default;
 
-std::unique_ptr<DataParallelGroup> DataParallelGroup::connect(const DistributedOptions& options,
-                                                              torch::Device device) {
+std::unique_ptr<DataParallelGroup> DataParallelGroup::connect(const DistributedOptions& options, torch::Device device) {
   options.validate("data-parallel training");
   auto impl = std::make_unique<Impl>();
   impl->options = options;
@@ -201,8 +199,8 @@ std::unique_ptr<DataParallelGroup> DataParallelGroup::connect(const DistributedO
     int64_t joined = impl->store->add("pcmdm/joined", 1);
     while (joined < options.world_size) {
       if (std::chrono::steady_clock::now() > deadline)
-        fail_internal("data-parallel training, " + where + ": rendezvous: only " + std::to_string(joined) +
-                      " of " + std::to_string(options.world_size) + " ranks joined within " + timeout_text +
+        fail_internal("data-parallel training, " + where + ": rendezvous: only " + std::to_string(joined) + " of " +
+                      std::to_string(options.world_size) + " ranks joined within " + timeout_text +
                       " (start every rank with the same --world-size and --master-addr/--master-port)");
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
       joined = impl->store->add("pcmdm/joined", 0);
@@ -215,8 +213,7 @@ std::unique_ptr<DataParallelGroup> DataParallelGroup::connect(const DistributedO
 #ifdef PCMDM_WITH_NCCL
       auto nccl_options = c10d::ProcessGroupNCCL::Options::create();
       nccl_options->timeout = timeout;
-      return c10::make_intrusive<c10d::ProcessGroupNCCL>(impl->store, options.rank, options.world_size,
-                                                         nccl_options);
+      return c10::make_intrusive<c10d::ProcessGroupNCCL>(impl->store, options.rank, options.world_size, nccl_options);
 #endif
     }
     auto gloo_options = c10d::ProcessGroupGloo::Options::create(timeout);
@@ -228,8 +225,7 @@ std::unique_ptr<DataParallelGroup> DataParallelGroup::connect(const DistributedO
       gloo_options->devices.push_back(c10d::ProcessGroupGloo::createDeviceForHostname("127.0.0.1"));
     else
       gloo_options->devices.push_back(c10d::ProcessGroupGloo::createDefaultDevice());
-    return c10::make_intrusive<c10d::ProcessGroupGloo>(impl->store, options.rank, options.world_size,
-                                                       gloo_options);
+    return c10::make_intrusive<c10d::ProcessGroupGloo>(impl->store, options.rank, options.world_size, gloo_options);
   });
   return std::unique_ptr<DataParallelGroup>(new DataParallelGroup(std::move(impl)));
 }
@@ -251,8 +247,7 @@ void DataParallelGroup::average_gradients(const std::vector<torch::Tensor>& para
   std::vector<Bucket> buckets;
   const int64_t element_bytes = int64_t(params[0].element_size());
   for (size_t i = 0; i < params.size(); ++i) {
-    check_input(params[i].scalar_type() == params[0].scalar_type(), "average_gradients",
-                "parameters of mixed dtypes");
+    check_input(params[i].scalar_type() == params[0].scalar_type(), "average_gradients", "parameters of mixed dtypes");
     const int64_t n = params[i].numel();
     if (buckets.empty() || (buckets.back().numel + n) * element_bytes > bucket_bytes)
       buckets.push_back({i, 0, 0, {}, {}});
@@ -315,8 +310,7 @@ void DataParallelGroup::broadcast_from_root(std::vector<torch::Tensor>& tensors)
     const bool direct = t.device() == impl_->comm_device && t.is_contiguous();
     sent.push_back(direct ? t.detach() : t.detach().to(impl_->comm_device).contiguous());
     std::vector<at::Tensor> one{sent.back()};
-    works.push_back(
-        impl_->guarded("the broadcast of rank 0's state", [&] { return impl_->group->broadcast(one); }));
+    works.push_back(impl_->guarded("the broadcast of rank 0's state", [&] { return impl_->group->broadcast(one); }));
   }
   impl_->wait_all(works, "the broadcast of rank 0's state");
   for (size_t i = 0; i < tensors.size(); ++i)

@@ -53,7 +53,7 @@ torch::Tensor FeatureKinematics::joint_positions(const torch::Tensor& x) const {
   axes[size_t(up_)] = raw.select(-1, 0);
   axes[size_t(plane0_)] = travel.select(-1, 0);
   axes[size_t(plane1_)] = travel.select(-1, 1);
-  const torch::Tensor root = torch::stack(axes, -1);                                  // [B, T, 3]
+  const torch::Tensor root = torch::stack(axes, -1);  // [B, T, 3]
   const torch::Tensor local = rotation_6d_to_matrix(raw.narrow(-1, 3, 6 * J).view({B, T, J, 6}));
   const size_t joints = size_t(J);
   std::vector<torch::Tensor> world(joints), position(joints);
@@ -65,8 +65,7 @@ torch::Tensor FeatureKinematics::joint_positions(const torch::Tensor& x) const {
       position[size_t(j)] = root;
     } else {
       world[size_t(j)] = torch::matmul(world[size_t(p)], r);
-      position[size_t(j)] =
-          position[size_t(p)] + torch::matmul(world[size_t(p)], offsets_[j].view({3, 1})).squeeze(-1);
+      position[size_t(j)] = position[size_t(p)] + torch::matmul(world[size_t(p)], offsets_[j].view({3, 1})).squeeze(-1);
     }
   }
   return torch::stack(position, 2);  // [B, T, J, 3]
@@ -79,7 +78,7 @@ torch::Tensor floor_height(const torch::Tensor& foot_heights, const torch::Tenso
   const int64_t B = foot_heights.size(0), F = foot_heights.size(2);
   const torch::Tensor filled = foot_heights.masked_fill(mask.logical_not().unsqueeze(-1), 1e9).view({B, -1});
   const torch::Tensor sorted = std::get<0>(filled.sort(1));
-  const torch::Tensor count = mask.sum(1) * F;                                    // [B]
+  const torch::Tensor count = mask.sum(1) * F;  // [B]
   const torch::Tensor k = ((count - 1).clamp_min(0).to(torch::kFloat64) * 0.02).floor().to(torch::kInt64);
   return sorted.gather(1, k.unsqueeze(1)).view({B, 1, 1});
 }

@@ -28,8 +28,8 @@ struct GeometricWeights {
 class FeatureKinematics {
  public:
   // mean/std: the data set's normalisation (features are normalised in training).
-  FeatureKinematics(const Skeleton& skeleton, const std::vector<float>& mean, const std::vector<float>& std,
-                    double fps, torch::Device device);
+  FeatureKinematics(const Skeleton& skeleton, const std::vector<float>& mean, const std::vector<float>& std, double fps,
+                    torch::Device device);
 
   // x [B, T, D] normalised -> joint positions [B, T, J, 3] in metres, the root's ground-plane
   // travel integrated from frame 0 (as features_to_motion).
@@ -40,7 +40,7 @@ class FeatureKinematics {
 
  private:
   std::vector<int64_t> parents_, feet_;
-  torch::Tensor offsets_;    // [J, 3] metres
+  torch::Tensor offsets_;     // [J, 3] metres
   torch::Tensor mean_, std_;  // [D]
   int up_ = 1;
   double fps_ = 30.0;
@@ -56,7 +56,7 @@ struct GeometricTerms {
 };
 
 // The terms on padded rows: mask [B, T] bool (true = real frame); velocities need both frames real.
-GeometricTerms geometric_loss(const FeatureKinematics& kinematics, const torch::Tensor& x0_hat,
-                              const torch::Tensor& x0, const torch::Tensor& mask, const GeometricWeights& w);
+GeometricTerms geometric_loss(const FeatureKinematics& kinematics, const torch::Tensor& x0_hat, const torch::Tensor& x0,
+                              const torch::Tensor& mask, const GeometricWeights& w);
 
 }  // namespace pcmdm

@@ -31,8 +31,7 @@ std::vector<LossRecord> parse_loss_csv(const std::string& text) {
     LossRecord r;
     long long step = 0;
     char end = 0;
-    if (std::sscanf(line.c_str(), "%lld,%lf,%lf,%lf,%lf%c", &step, &r.loss, &r.lr, &r.seconds, &r.grad_norm,
-                    &end) != 5)
+    if (std::sscanf(line.c_str(), "%lld,%lf,%lf,%lf,%lf%c", &step, &r.loss, &r.lr, &r.seconds, &r.grad_norm, &end) != 5)
       break;
     r.step = step;
     out.push_back(r);
@@ -116,8 +115,7 @@ void draw_axes(Image& img, const Plot& p, const std::string& title) {
 
 }  // namespace
 
-void plot_loss_curve(const std::vector<LossRecord>& records, const std::string& png_path,
-                     const std::string& title) {
+void plot_loss_curve(const std::vector<LossRecord>& records, const std::string& png_path, const std::string& title) {
   Plot p;
   Image img(p.width, p.height, {255, 255, 255});
   std::vector<LossRecord> finite;

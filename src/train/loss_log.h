@@ -41,7 +41,6 @@ void plot_validation_curve(const std::vector<ValidationRecord>& records, const s
                            const std::string& title);
 
 // A PNG of the loss against the step on a log axis: every step faint, a running mean bold.
-void plot_loss_curve(const std::vector<LossRecord>& records, const std::string& png_path,
-                     const std::string& title);
+void plot_loss_curve(const std::vector<LossRecord>& records, const std::string& png_path, const std::string& title);
 
 }  // namespace pcmdm

@@ -185,8 +185,7 @@ nlohmann::json RunConfig::to_json() const {
 }
 
 RunConfig RunConfig::from_json(const nlohmann::json& j, const std::string& where) {
-  check_input(j.is_object() && j.value("format", "") == "pcmdm-run-1", where,
-              "not a pcmdm run description (format)");
+  check_input(j.is_object() && j.value("format", "") == "pcmdm-run-1", where, "not a pcmdm run description (format)");
   RunConfig c;
   try {
     c.denoiser = DenoiserConfig::from_json(j.at("denoiser"), where);
@@ -220,14 +219,6 @@ RunConfig apply_config_file(RunConfig base, const nlohmann::json& file, const st
   return base;
 }
 
-nlohmann::json read_json_file(const std::string& path) {
-  try {
-    return nlohmann::json::parse(read_file(path));
-  } catch (const nlohmann::json::exception& e) {  // also out_of_range: "1e999"
-    fail_input(path, std::string("not valid JSON: ") + e.what());
-  }
-}
-
 std::string resume_conflict(const RunConfig& stored, const RunConfig& resumed) {
   // The first key whose value differs, named: "lr: the run has 0.0001, this command asks for 0.01".
   auto differs = [](const nlohmann::json& a, const nlohmann::json& b, const std::string& what) {
@@ -246,10 +237,9 @@ std::string resume_conflict(const RunConfig& stored, const RunConfig& resumed) {
   }
   const nlohmann::json data_a = {{"fingerprint", stored.data.value("fingerprint", "")}},
                        data_b = {{"fingerprint", resumed.data.value("fingerprint", "")}};
-  for (const auto& d :
-       {differs(stored.denoiser.to_json(), resumed.denoiser.to_json(), "denoiser config"),
-        differs(stored.text_encoder.to_json(), resumed.text_encoder.to_json(), "text encoder config"),
-        differs(a, b, "training option"), differs(data_a, data_b, "data set")})
+  for (const auto& d : {differs(stored.denoiser.to_json(), resumed.denoiser.to_json(), "denoiser config"),
+                        differs(stored.text_encoder.to_json(), resumed.text_encoder.to_json(), "text encoder config"),
+                        differs(a, b, "training option"), differs(data_a, data_b, "data set")})
     if (!d.empty()) return d;
   return "";
 }

@@ -9,6 +9,7 @@
 #include "model/denoiser.h"
 #include "text/builtin_text_encoder.h"
 #include "text/word_tokenizer.h"
+#include "util/json_file.h"  // read_json_file, for the config files
 
 namespace pcmdm {
 
@@ -39,8 +40,8 @@ struct TrainOptions {
   int64_t save_every = 1000;  // checkpoint period in steps (and always at the end)
   int keep_checkpoints = 2;
   // The recipe beyond the authors' (docs/TRAINING.md, "Recipe"); every default is the authors' (off).
-  double ema_decay = 0.0;          // exponential moving average of the weights, used for sampling; 0 = off
-  int64_t warmup_steps = 0;        // the rate rises linearly from 0 to lr over these steps
+  double ema_decay = 0.0;                // exponential moving average of the weights, used for sampling; 0 = off
+  int64_t warmup_steps = 0;              // the rate rises linearly from 0 to lr over these steps
   std::string lr_schedule = "constant";  // "constant" | "cosine" (lr -> min_lr at lr_decay_steps, then flat)
   int64_t lr_decay_steps = 0;
   double min_lr = 0.0;
@@ -74,7 +75,6 @@ struct RunConfig {
 // {"denoiser": {...}, "text_encoder": {...}, "train": {...}} (each part optional). The parts
 // present replace the matching parts of `base`; feature_dim and text_dim are set by the trainer.
 RunConfig apply_config_file(RunConfig base, const nlohmann::json& file, const std::string& where);
-nlohmann::json read_json_file(const std::string& path);  // BadInput naming the path
 
 // The fields of two configs that must agree for `resumed` to continue `stored`; "" when they do,
 // else a sentence naming the first difference. steps, save_every, keep_checkpoints, val_every and the

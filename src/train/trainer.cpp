@@ -88,12 +88,11 @@ RunConfig make_run_config(const Dataset& dataset, RunConfig c, const std::string
   c.denoiser.validate(where);
   c.train.validate(where);
   check_input(c.denoiser.max_frames >= dataset.max_len, where,
-              "max_frames " + std::to_string(c.denoiser.max_frames) +
-                  " is below the data's longest segment (" + std::to_string(dataset.max_len) + " frames)");
+              "max_frames " + std::to_string(c.denoiser.max_frames) + " is below the data's longest segment (" +
+                  std::to_string(dataset.max_len) + " frames)");
   c.vocabulary = WordTokenizer::build(all_texts(dataset));
-  c.data = {
-      {"file", data_file},  {"name", dataset.name},          {"fingerprint", dataset_fingerprint(dataset)},
-      {"fps", dataset.fps}, {"clips", dataset.clips.size()}, {"pairs", dataset.pairs.size()}};
+  c.data = {{"file", data_file},  {"name", dataset.name},          {"fingerprint", dataset_fingerprint(dataset)},
+            {"fps", dataset.fps}, {"clips", dataset.clips.size()}, {"pairs", dataset.pairs.size()}};
   if (dataset.name == "bandai")
     c.data["licence"] = "CC BY-NC 4.0 (Bandai Namco Research Motion dataset): non-commercial use only";
   return c;
@@ -121,12 +120,13 @@ Trainer::Trainer(const Dataset& dataset, RunConfig config, std::string run_dir, 
                   config_.denoiser.past_frames <= training_set_.min_segment_frames(),
               "training config",
               "past_frames " + std::to_string(config_.denoiser.past_frames) +
-                  " exceeds the shortest training segment (" +
-                  std::to_string(training_set_.min_segment_frames()) + " frames)");
+                  " exceeds the shortest training segment (" + std::to_string(training_set_.min_segment_frames()) +
+                  " frames)");
   if (group_ != nullptr)
     check_input(config_.train.batch_size % group_->world_size() == 0, "training config",
                 "batch " + std::to_string(config_.train.batch_size) + " is not a multiple of the world size " +
-                    std::to_string(group_->world_size()) + " (the batch is global: each rank takes batch / world size)");
+                    std::to_string(group_->world_size()) +
+                    " (the batch is global: each rank takes batch / world size)");
   torch::manual_seed(config_.train.seed);  // the initial weights
   denoiser_ = Denoiser(config_.denoiser);
   text_ = BuiltinTextEncoder(config_.text_encoder, config_.vocabulary);
@@ -272,8 +272,11 @@ void Trainer::start() {
 
 void Trainer::adopt_root_state() {
   // The small things through the store: progress, and which parameters have AdamW state yet.
-  nlohmann::json mine = {{"step", progress_.step}, {"rng", progress_.rng}, {"seconds", progress_.seconds},
-                         {"parameters", optimizer_->params().size()}, {"state", nlohmann::json::array()}};
+  nlohmann::json mine = {{"step", progress_.step},
+                         {"rng", progress_.rng},
+                         {"seconds", progress_.seconds},
+                         {"parameters", optimizer_->params().size()},
+                         {"state", nlohmann::json::array()}};
   for (const auto& [name, st] : optimizer_->state()) mine["state"].push_back(name);
   const nlohmann::json root = nlohmann::json::parse(group_->share_from_root("trainer-state", mine.dump()));
   check_input(root.at("parameters").get<size_t>() == optimizer_->params().size(), group_->describe(),
@@ -416,8 +419,8 @@ TrainResult Trainer::run(const TrainCallbacks& callbacks) {
     if (stop && group_ == nullptr) {
       save();
       result.status = TrainResult::Status::Interrupted;
-      result.message = "interrupted at step " + std::to_string(progress_.step) +
-                       "; saved a checkpoint (resume with --resume)";
+      result.message =
+          "interrupted at step " + std::to_string(progress_.step) + "; saved a checkpoint (resume with --resume)";
       break;
     }
     const int64_t step = progress_.step + 1;
@@ -431,8 +434,8 @@ TrainResult Trainer::run(const TrainCallbacks& callbacks) {
       if (sums[1] > 0) {
         save();
         result.status = TrainResult::Status::Interrupted;
-        result.message = "interrupted at step " + std::to_string(progress_.step) +
-                         "; saved a checkpoint (resume with --resume)";
+        result.message =
+            "interrupted at step " + std::to_string(progress_.step) + "; saved a checkpoint (resume with --resume)";
         break;
       }
       value = sums[0] / group_->world_size();
@@ -465,7 +468,8 @@ TrainResult Trainer::run(const TrainCallbacks& callbacks) {
                         format_validation_csv(val_log_, {std::begin(kValidationLevels), std::end(kValidationLevels)}));
       if (callbacks.on_message) {
         char line[160];
-        std::snprintf(line, sizeof line, "validation at step %lld: x0 MSE %.4f, joint error %.3f m, velocity error %.4f m/frame",
+        std::snprintf(line, sizeof line,
+                      "validation at step %lld: x0 MSE %.4f, joint error %.3f m, velocity error %.4f m/frame",
                       static_cast<long long>(step), val_log_.back().x0_mse, val_log_.back().joint_error,
                       val_log_.back().velocity_error);
         callbacks.on_message(line);
@@ -482,10 +486,11 @@ TrainResult Trainer::run(const TrainCallbacks& callbacks) {
 
 void Trainer::save() {
   if (!writes_files()) return;
-  write_checkpoint(run_dir_,
-                   make_checkpoint(*denoiser_, *text_, *optimizer_, progress_, config_, mean_, std_,
-                                   ema_denoiser_ ? ema_denoiser_.get() : nullptr, ema_text_ ? ema_text_.get() : nullptr),
-                   progress_.step, config_.train.keep_checkpoints);
+  write_checkpoint(
+      run_dir_,
+      make_checkpoint(*denoiser_, *text_, *optimizer_, progress_, config_, mean_, std_,
+                      ema_denoiser_ ? ema_denoiser_.get() : nullptr, ema_text_ ? ema_text_.get() : nullptr),
+      progress_.step, config_.train.keep_checkpoints);
   MotionModel model;
   model.config = config_.denoiser;
   // The moving average samples better than the live weights; it is what a run ships.
@@ -511,8 +516,9 @@ void Trainer::save() {
                   "pcmdm train: " + std::string(config_.denoiser.past_frames > 0 ? "PCMDM" : "MDM") + " on " +
                       config_.data.value("name", std::string("data")));
   if (!val_log_.empty())
-    plot_validation_curve(val_log_, run_dir_ + "/val.png",
-                          "pcmdm train: validation measures (" + std::string(ema_denoiser_ ? "EMA weights" : "weights") + ")");
+    plot_validation_curve(
+        val_log_, run_dir_ + "/val.png",
+        "pcmdm train: validation measures (" + std::string(ema_denoiser_ ? "EMA weights" : "weights") + ")");
 }
 
 }  // namespace pcmdm

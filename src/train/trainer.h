@@ -94,9 +94,9 @@ class Trainer {
   void update_ema(int64_t step);
   void copy_weights_to_ema();
   std::vector<torch::Tensor> ema_tensors() const;  // parameters then buffers, as the live modules
-  double clip_gradients();     // returns the global norm before clipping
-  bool writes_files() const;   // one process, or rank 0 of a group
-  void adopt_root_state();     // every rank: rank 0's weights, optimiser state and progress
+  double clip_gradients();                         // returns the global norm before clipping
+  bool writes_files() const;                       // one process, or rank 0 of a group
+  void adopt_root_state();                         // every rank: rank 0's weights, optimiser state and progress
 
   RunConfig config_;
   // What the saved model needs from the data set (the samples live in training_set_).
@@ -113,7 +113,7 @@ class Trainer {
   Denoiser ema_denoiser_{nullptr};  // the weights' moving average (ema_decay > 0), used for sampling
   BuiltinTextEncoder ema_text_{nullptr};
   std::unique_ptr<FeatureKinematics> kinematics_;  // geometric losses and validation, metres
-  std::optional<TrainBatch> val_batch_;           // fixed validation pairs, on device_
+  std::optional<TrainBatch> val_batch_;            // fixed validation pairs, on device_
   std::vector<ValidationRecord> val_log_;
   std::optional<AdamW> optimizer_;
   GaussianDiffusion diffusion_;

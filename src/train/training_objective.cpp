@@ -41,8 +41,8 @@ torch::Tensor drop_text(const torch::Tensor& text_emb, const torch::Tensor& keep
   return text_emb * keep.to(text_emb.dtype()).unsqueeze(1);
 }
 
-StepDraws draw_step(TrainRng& rng, int64_t rows, int64_t pair_rows, int num_timesteps,
-                    double text_drop_prob, double history_swap_prob, double history_drop_prob) {
+StepDraws draw_step(TrainRng& rng, int64_t rows, int64_t pair_rows, int num_timesteps, double text_drop_prob,
+                    double history_swap_prob, double history_drop_prob) {
   StepDraws d;
   std::vector<int64_t> t;
   for (int64_t i = 0; i < rows; ++i) t.push_back(int64_t(rng.below(uint64_t(num_timesteps))));
@@ -80,16 +80,15 @@ namespace {
 torch::Tensor denoise(DenoiserImpl& denoiser, const GaussianDiffusion& diffusion, const SegmentBatch& seg,
                       const torch::Tensor& t, const torch::Tensor& text_emb, const torch::Tensor& past,
                       const torch::Tensor& noise, const torch::Tensor& has_past = {}) {
-  const torch::Tensor x_t =
-      diffusion.q_sample(seg.x0, t, noise.defined() ? noise : torch::randn_like(seg.x0));
+  const torch::Tensor x_t = diffusion.q_sample(seg.x0, t, noise.defined() ? noise : torch::randn_like(seg.x0));
   return denoiser.forward(x_t, diffusion.model_timesteps(t), text_emb, past, has_past, seg.mask);
 }
 
 }  // namespace
 
 ObjectiveTerms pair_objective(DenoiserImpl& denoiser, BuiltinTextEncoderImpl& text_encoder,
-                              const GaussianDiffusion& diffusion, const TrainBatch& batch,
-                              const StepDraws& draws, const ObjectiveOptions& options) {
+                              const GaussianDiffusion& diffusion, const TrainBatch& batch, const StepDraws& draws,
+                              const ObjectiveOptions& options) {
   const HistorySource history = options.history;
   const int64_t rows = batch.first.rows(), pairs = batch.second.rows();
   const int64_t h = denoiser.config().past_frames;
@@ -99,10 +98,11 @@ ObjectiveTerms pair_objective(DenoiserImpl& denoiser, BuiltinTextEncoderImpl& te
 
   ObjectiveTerms out;
   out.text_first = drop_text(text_emb.slice(0, 0, rows), draws.keep_text_first);
-  const torch::Tensor x0_hat_first = denoise(denoiser, diffusion, batch.first, draws.t, out.text_first, {},
-                                               draws.noise_first);
+  const torch::Tensor x0_hat_first =
+      denoise(denoiser, diffusion, batch.first, draws.t, out.text_first, {}, draws.noise_first);
   const bool weighted = options.min_snr_gamma > 0;
-  const torch::Tensor weights_first = weighted ? min_snr_weights(diffusion, draws.t, options.min_snr_gamma) : torch::Tensor();
+  const torch::Tensor weights_first =
+      weighted ? min_snr_weights(diffusion, draws.t, options.min_snr_gamma) : torch::Tensor();
   out.first = weighted_masked_mse(x0_hat_first, batch.first.x0, batch.first.mask, weights_first);
   const bool geometric = options.geometric.any();
   if (geometric && options.kinematics == nullptr) fail_internal("pair_objective: geometric losses need kinematics");
@@ -122,17 +122,18 @@ ObjectiveTerms pair_objective(DenoiserImpl& denoiser, BuiltinTextEncoderImpl& te
   const torch::Tensor rows_of_pairs = batch.pair_rows;
   if (h > 0) {  // X^h: the end of segment 1, predicted (detached) or real
     const torch::Tensor source = history == HistorySource::Model ? x0_hat_first.detach() : batch.first.x0;
-    out.past = last_frames(source.index_select(0, rows_of_pairs),
-                           batch.first.lengths.index_select(0, rows_of_pairs), h);
+    out.past =
+        last_frames(source.index_select(0, rows_of_pairs), batch.first.lengths.index_select(0, rows_of_pairs), h);
     if (draws.past_source.defined()) out.past = out.past.index_select(0, draws.past_source.to(out.past.device()));
   }
-  const torch::Tensor has_past = h > 0 && draws.has_past.defined() ? draws.has_past.to(batch.second.x0.device())
-                                                                    : torch::Tensor();
+  const torch::Tensor has_past =
+      h > 0 && draws.has_past.defined() ? draws.has_past.to(batch.second.x0.device()) : torch::Tensor();
   const torch::Tensor text_second = drop_text(text_emb.slice(0, rows, rows + pairs), draws.keep_text_second);
   const torch::Tensor t_second = draws.t.index_select(0, rows_of_pairs);
-  const torch::Tensor x0_hat_second = denoise(denoiser, diffusion, batch.second, t_second, text_second, out.past,
-                                              draws.noise_second, has_past);
-  const torch::Tensor weights_second = weighted ? min_snr_weights(diffusion, t_second, options.min_snr_gamma) : torch::Tensor();
+  const torch::Tensor x0_hat_second =
+      denoise(denoiser, diffusion, batch.second, t_second, text_second, out.past, draws.noise_second, has_past);
+  const torch::Tensor weights_second =
+      weighted ? min_snr_weights(diffusion, t_second, options.min_snr_gamma) : torch::Tensor();
   out.second = weighted_masked_mse(x0_hat_second, batch.second.x0, batch.second.mask, weights_second);
   if (geometric) {
     const GeometricTerms g2 = geometric_of(x0_hat_second, batch.second);

@@ -61,7 +61,7 @@ struct ObjectiveTerms {
 // What a step optimises beyond plain Eq. 7 (all off by default: the authors' objective).
 struct ObjectiveOptions {
   HistorySource history = HistorySource::Model;
-  double min_snr_gamma = 0.0;                    // per-row weight min(SNR_t, gamma) / gamma on Eq. 7
+  double min_snr_gamma = 0.0;                     // per-row weight min(SNR_t, gamma) / gamma on Eq. 7
   const FeatureKinematics* kinematics = nullptr;  // needed when `geometric` has a weight
   GeometricWeights geometric;
 };
@@ -69,8 +69,8 @@ struct ObjectiveOptions {
 // One evaluation of the objective. Draws the diffusion noise from torch's generator (seed it
 // with draws.torch_seed first for reproducible steps). Everything must be on the modules' device.
 ObjectiveTerms pair_objective(DenoiserImpl& denoiser, BuiltinTextEncoderImpl& text_encoder,
-                              const GaussianDiffusion& diffusion, const TrainBatch& batch,
-                              const StepDraws& draws, const ObjectiveOptions& options);
+                              const GaussianDiffusion& diffusion, const TrainBatch& batch, const StepDraws& draws,
+                              const ObjectiveOptions& options);
 inline ObjectiveTerms pair_objective(DenoiserImpl& denoiser, BuiltinTextEncoderImpl& text_encoder,
                                      const GaussianDiffusion& diffusion, const TrainBatch& batch,
                                      const StepDraws& draws, HistorySource history) {

@@ -22,10 +22,9 @@ TrainBatch TrainBatch::to(torch::Device device) const {
 
 TrainingSet::TrainingSet(const Dataset& dataset, SampleSource source, uint64_t seed, Split split)
     : dim_(dataset.dim), seed_(seed) {
-  check_input(
-      dataset.dim > 0 && int(dataset.mean.size()) == dataset.dim && int(dataset.std.size()) == dataset.dim,
-      "dataset " + dataset.name,
-      "has no normalisation statistics for its " + std::to_string(dataset.dim) + " feature dimensions");
+  check_input(dataset.dim > 0 && int(dataset.mean.size()) == dataset.dim && int(dataset.std.size()) == dataset.dim,
+              "dataset " + dataset.name,
+              "has no normalisation statistics for its " + std::to_string(dataset.dim) + " feature dimensions");
   auto take = [&](const std::vector<Sample>& samples) {
     for (const Sample& s : samples) {
       if (s.split != split) continue;
@@ -103,8 +102,7 @@ BatchPlan TrainingSet::plan(int64_t step, int batch_size, TrainRng& rng) {
 
 TrainBatch TrainingSet::materialise(const BatchPlan& plan, int64_t row_begin, int64_t row_end) const {
   std::vector<const Item*> rows, pairs;
-  std::vector<size_t> phrasings_first(plan.phrasing_first.begin() + row_begin,
-                                      plan.phrasing_first.begin() + row_end),
+  std::vector<size_t> phrasings_first(plan.phrasing_first.begin() + row_begin, plan.phrasing_first.begin() + row_end),
       phrasings_second;
   std::vector<int64_t> pair_rows;
   for (int64_t r = row_begin; r < row_end; ++r) rows.push_back(&items_[size_t(plan.items[size_t(r)])]);
@@ -129,8 +127,7 @@ TrainBatch TrainingSet::batch(int64_t step, int batch_size, TrainRng& rng) {
 
 int64_t TrainingSet::longest_first(const BatchPlan& plan) const {
   int64_t longest = 0;
-  for (const int64_t item : plan.items)
-    longest = std::max<int64_t>(longest, items_[size_t(item)].segments[0].n_frames);
+  for (const int64_t item : plan.items) longest = std::max<int64_t>(longest, items_[size_t(item)].segments[0].n_frames);
   return longest;
 }
 

@@ -35,10 +35,10 @@ struct TrainBatch {
 // row. Data-parallel ranks all draw the plan of the whole (global) batch, so their generators
 // stay in step, and each materialises only its own rows.
 struct BatchPlan {
-  std::vector<int64_t> items;          // per row: index into the training set's items
-  std::vector<size_t> phrasing_first;  // per row: which text of segment 1
-  std::vector<int64_t> pair_rows;      // the rows that are pairs, in order
-  std::vector<size_t> phrasing_second; // per pair row: which text of segment 2
+  std::vector<int64_t> items;           // per row: index into the training set's items
+  std::vector<size_t> phrasing_first;   // per row: which text of segment 1
+  std::vector<int64_t> pair_rows;       // the rows that are pairs, in order
+  std::vector<size_t> phrasing_second;  // per pair row: which text of segment 2
   int64_t rows() const { return int64_t(items.size()); }
 };
 
@@ -77,8 +77,7 @@ class TrainingSet {
   int64_t cached_epoch_ = -1;
   std::vector<int64_t> order_;
 
-  SegmentBatch pad(const std::vector<const Item*>& rows, const std::vector<size_t>& phrasings,
-                   int segment) const;
+  SegmentBatch pad(const std::vector<const Item*>& rows, const std::vector<size_t>& phrasings, int segment) const;
 };
 
 // Every text of every sample (all splits), for the vocabulary of the built-in text encoder.

@@ -19,8 +19,12 @@ std::string format_duration(double s) {
 }
 
 Progress::Progress(std::string label, int64_t total, bool enabled)
-    : label_(std::move(label)), total_(total), enabled_(enabled), tty_(::isatty(2)),
-      start_(std::chrono::steady_clock::now()), last_print_(start_) {}
+    : label_(std::move(label)),
+      total_(total),
+      enabled_(enabled),
+      tty_(::isatty(2)),
+      start_(std::chrono::steady_clock::now()),
+      last_print_(start_) {}
 
 void Progress::update(int64_t done, const std::string& extra) {
   if (!enabled_) return;
@@ -31,18 +35,17 @@ void Progress::update(int64_t done, const std::string& extra) {
   double elapsed = std::chrono::duration<double>(now - start_).count();
   double eta = done > 0 ? elapsed * double(total_ - done) / double(done) : 0.0;
   int pct = total_ > 0 ? int(100.0 * double(done) / double(total_)) : 100;
-  std::fprintf(stderr, "%s%s %3d%% %lld/%lld elapsed %s eta %s %s%s", tty_ ? "\r" : "", label_.c_str(),
-               pct, (long long)done, (long long)total_, format_duration(elapsed).c_str(),
-               format_duration(eta).c_str(), extra.c_str(), tty_ ? "\033[K" : "\n");
+  std::fprintf(stderr, "%s%s %3d%% %lld/%lld elapsed %s eta %s %s%s", tty_ ? "\r" : "", label_.c_str(), pct,
+               (long long)done, (long long)total_, format_duration(elapsed).c_str(), format_duration(eta).c_str(),
+               extra.c_str(), tty_ ? "\033[K" : "\n");
   std::fflush(stderr);
 }
 
 void Progress::finish(const std::string& extra) {
   if (!enabled_) return;
-  double elapsed =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  std::fprintf(stderr, "%s%s done in %s %s%s\n", tty_ ? "\r" : "", label_.c_str(),
-               format_duration(elapsed).c_str(), extra.c_str(), tty_ ? "\033[K" : "");
+  double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  std::fprintf(stderr, "%s%s done in %s %s%s\n", tty_ ? "\r" : "", label_.c_str(), format_duration(elapsed).c_str(),
+               extra.c_str(), tty_ ? "\033[K" : "");
 }
 
 }  // namespace pcmdm

@@ -16,8 +16,9 @@ namespace {
 TEST(Bench, QuickRunPrintsEverySectionWithTheCallCountsOfEachSampler) {
   const std::string model = std::string(PCMDM_SOURCE_DIR) + "/models/default";
   const bool has_model = std::filesystem::exists(model + "/model.json");
-  const std::string printed = testing::run_command(std::string(PCMDM_BINARY_DIR) + "/pcmdm bench --quick --steps 2 --model '" +
-                                                   (has_model ? model : "") + "' 2>&1; echo rc=$?");
+  const std::string printed =
+      testing::run_command(std::string(PCMDM_BINARY_DIR) + "/pcmdm bench --quick --steps 2 --model '" +
+                           (has_model ? model : "") + "' 2>&1; echo rc=$?");
   ASSERT_NE(printed.find("rc=0"), std::string::npos) << printed;
   for (const char* line : {"| reference loop: a call per window and CFG branch, text tower in every call | 12 | ",
                            "| + each prompt encoded once | 12 | ", "| + both CFG branches in one call | 6 | ",

@@ -17,19 +17,21 @@ std::string shipped_model() { return std::string(PCMDM_SOURCE_DIR) + "/models/de
 std::string pcmdm() { return std::string(PCMDM_BINARY_DIR) + "/pcmdm"; }
 bool has_wordnet() { return std::filesystem::exists("/usr/share/wordnet/index.verb") || std::getenv("PCMDM_WORDNET"); }
 
-#define REQUIRE_SHIPPED_MODEL_AND_WORDNET()                                                         \
+#define REQUIRE_SHIPPED_MODEL_AND_WORDNET()                                                           \
   if (!std::filesystem::exists(shipped_model() + "/model.json")) GTEST_SKIP() << "no models/default"; \
   if (!has_wordnet()) GTEST_SKIP() << "no WordNet (apt-get install wordnet-base)"
 
 TEST(EverydayUse, EverydayPromptsAndALongWalkGenerateWithTheirReadingsPrinted) {
   REQUIRE_SHIPPED_MODEL_AND_WORDNET();
   const std::string out = testing::make_temp_dir("everyday_use");
-  const std::string printed = testing::run_command(
-      pcmdm() + " generate --model '" + shipped_model() + "' --prompt 'walk:20' --prompt 'stroll:3' --prompt 'jog:2' "
-      "--prompt 'a person walks forward then waves:4' --steps 4 --quiet --out '" + out + "' 2>&1; echo rc=$?");
+  const std::string printed =
+      testing::run_command(pcmdm() + " generate --model '" + shipped_model() +
+                           "' --prompt 'walk:20' --prompt 'stroll:3' --prompt 'jog:2' "
+                           "--prompt 'a person walks forward then waves:4' --steps 4 --quiet --out '" +
+                           out + "' 2>&1; echo rc=$?");
   ASSERT_NE(printed.find("rc=0"), std::string::npos) << printed;
-  for (const char* line : {"prompt 2: 'stroll' read as 'walk'", "prompt 3: 'jog' read as 'run'",
-                           "prompt 4: 'then' dropped"})
+  for (const char* line :
+       {"prompt 2: 'stroll' read as 'walk'", "prompt 3: 'jog' read as 'run'", "prompt 4: 'then' dropped"})
     EXPECT_NE(printed.find(line), std::string::npos) << line << "\n" << printed;
   const auto j = nlohmann::json::parse(read_file(out + "/segments.json"));
   ASSERT_EQ(j["segments"].size(), 4u);
@@ -44,9 +46,9 @@ TEST(EverydayUse, EverydayPromptsAndALongWalkGenerateWithTheirReadingsPrinted) {
 TEST(EverydayUse, JumpIsRefusedWithTheActionsAndStylesAndStrictWordsRestoresTheOldRefusal) {
   REQUIRE_SHIPPED_MODEL_AND_WORDNET();
   const std::string out = testing::make_temp_dir("everyday_refused");
-  const std::string refused = testing::run_command(pcmdm() + " generate --model '" + shipped_model() +
-                                                   "' --prompt 'jump:3' --steps 2 --quiet --out '" + out +
-                                                   "/x' 2>&1; echo rc=$?");
+  const std::string refused =
+      testing::run_command(pcmdm() + " generate --model '" + shipped_model() +
+                           "' --prompt 'jump:3' --steps 2 --quiet --out '" + out + "/x' 2>&1; echo rc=$?");
   EXPECT_NE(refused.find("rc=2"), std::string::npos) << refused;
   EXPECT_NE(refused.find("prompt 'jump': the model cannot do 'jump'"), std::string::npos) << refused;
   EXPECT_NE(refused.find("actions: bow, call, dance, dash, gesture, guide, kick, punch, raise"), std::string::npos)
@@ -62,14 +64,16 @@ TEST(EverydayUse, JumpIsRefusedWithTheActionsAndStylesAndStrictWordsRestoresTheO
 
 TEST(EverydayUse, InfoPrintsTheModelCard) {
   REQUIRE_SHIPPED_MODEL_AND_WORDNET();
-  const std::string printed = testing::run_command(pcmdm() + " info --model '" + shipped_model() + "' 2>&1; echo rc=$?");
+  const std::string printed =
+      testing::run_command(pcmdm() + " info --model '" + shipped_model() + "' 2>&1; echo rc=$?");
   ASSERT_NE(printed.find("rc=0"), std::string::npos) << printed;
   for (const char* line : {"architecture: pcmdm denoiser, latent 128, 4 layers, 4 heads, FF 512, past frames 5",
                            "text encoder: built-in", "\nactions: bow, call, dance,", "\nstyles: active, angry,",
                            "trained segments: 15 to 90 frames (0.50 to 3.00 s)", "\nfps: 30",
                            "skeleton: 21 joints, root Hips", "steps 858", "data_name bandai", "licence: CC BY-NC 4.0"})
     EXPECT_NE(printed.find(line), std::string::npos) << line << "\n" << printed;
-  const auto card = nlohmann::json::parse(testing::run_command(pcmdm() + " info --json --model '" + shipped_model() + "'"));
+  const auto card =
+      nlohmann::json::parse(testing::run_command(pcmdm() + " info --json --model '" + shipped_model() + "'"));
   EXPECT_EQ(card["segments"]["max_frames"], 90);
   EXPECT_GT(card["parameters"]["denoiser"].get<int64_t>(), 100000);
 }

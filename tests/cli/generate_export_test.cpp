@@ -21,7 +21,8 @@ TEST(GenerateExport, ThreePromptStreamWritesEveryOutputAndBlenderImportsTheBvh) 
   const std::string out = testing::make_temp_dir("generate_export");
   const std::string command = std::string(PCMDM_BINARY_DIR) + "/pcmdm generate --model '" + model +
                               "' --prompt 'walk happily:2' --prompt 'wave right hand:1.5' --prompt 'bow:2' "
-                              "--sampler compositional --steps 10 --seed 3 --quiet --out '" + out + "' 2>&1; echo rc=$?";
+                              "--sampler compositional --steps 10 --seed 3 --quiet --out '" +
+                              out + "' 2>&1; echo rc=$?";
   const std::string printed = testing::run_command(command);
   ASSERT_NE(printed.find("rc=0"), std::string::npos) << printed;
   for (const char* file : {"joints.npy", "features.npy", "segments.json", "motion.bvh", "motion.glb"})

@@ -70,10 +70,10 @@ TEST_P(GoldenOutput, GenerateWritesThePinnedBytes) {
   ASSERT_EQ(pins.sha.count(sampler + " joints.npy"), 1u) << "no pin for " << sampler;
 
   const std::string out = testing::make_temp_dir("golden_" + sampler);
-  const std::string printed = testing::run_command(
-      "PCMDM_THREADS=1 " + std::string(PCMDM_BINARY_DIR) + "/pcmdm generate --model '" + model +
-      "' --prompt 'walk forward:2' --prompt 'wave right hand:1.5' --prompt 'bow:2' --sampler " + sampler +
-      " --steps 8 --seed 11 --quiet --out '" + out + "' 2>&1; echo rc=$?");
+  const std::string printed =
+      testing::run_command("PCMDM_THREADS=1 " + std::string(PCMDM_BINARY_DIR) + "/pcmdm generate --model '" + model +
+                           "' --prompt 'walk forward:2' --prompt 'wave right hand:1.5' --prompt 'bow:2' --sampler " +
+                           sampler + " --steps 8 --seed 11 --quiet --out '" + out + "' 2>&1; echo rc=$?");
   ASSERT_NE(printed.find("rc=0"), std::string::npos) << printed;
 
   if (this_cpu() == pins.cpu) {

@@ -49,15 +49,15 @@ int wait_for(pid_t pid) {
 void write_tiny_run_inputs(const std::string& data, const std::string& config) {
   save_dataset(data, testing::synthetic_dataset(3, 2));
   const nlohmann::json c = testing::tiny_run_config().to_json();
-  write_file_atomic(config, nlohmann::json{{"denoiser", c["denoiser"]},
-                                           {"text_encoder", c["text_encoder"]["config"]},
-                                           {"train", c["train"]}}
-                                .dump());
+  write_file_atomic(
+      config,
+      nlohmann::json{{"denoiser", c["denoiser"]}, {"text_encoder", c["text_encoder"]["config"]}, {"train", c["train"]}}
+          .dump());
 }
 
 std::vector<std::string> train_args(const std::string& data, const std::string& config, const std::string& out) {
-  return {"--data", data, "--out", out, "--config", config, "--steps", std::to_string(kSteps),
-          "--save-every", "4", "--seed", "3", "--quiet"};
+  return {"--data",       data, "--out",  out, "--config", config, "--steps", std::to_string(kSteps),
+          "--save-every", "4",  "--seed", "3", "--quiet"};
 }
 
 // Every tensor of the final checkpoint except the wall time: weights, optimiser moments, RNG.

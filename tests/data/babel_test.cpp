@@ -24,7 +24,8 @@ BabelLabel label(const std::string& name, double start, double end, const std::s
 BabelPlan plan(const std::vector<BabelLabel>& labels, int n_frames = 1000, int min_len = 5, int max_len = 90) {
   return plan_babel_sequence(labels, 10.0, n_frames, min_len, max_len);
 }
-void expect_pair(const BabelPair& p, int a_first, int a_n, int b_n, const std::string& a_text, const std::string& b_text) {
+void expect_pair(const BabelPair& p, int a_first, int a_n, int b_n, const std::string& a_text,
+                 const std::string& b_text) {
   EXPECT_EQ(p.a.first, a_first);
   EXPECT_EQ(p.a.n_frames, a_n);
   EXPECT_EQ(p.b.first, a_first + a_n);
@@ -152,7 +153,8 @@ TEST(Babel, ManyOverlappingLabelsGiveOnlyFittingDistinctPairs) {
 
 TEST(Babel, SequenceWithMoreThanAThousandLabelsIsSkippedAndReported) {
   std::string labels;
-  for (int i = 0; i < 1001; ++i) labels += std::string(i ? "," : "") + R"({"proc_label": "walk", "start_t": 0, "end_t": 1})";
+  for (int i = 0; i < 1001; ++i)
+    labels += std::string(i ? "," : "") + R"({"proc_label": "walk", "start_t": 0, "end_t": 1})";
   BabelParseReport report;
   const auto seqs = parse_babel_json(R"({"7": {"feat_p": "a.npz", "frame_ann": {"labels": [)" + labels + "]}}}",
                                      "train.json", &report);

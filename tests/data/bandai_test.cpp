@@ -82,14 +82,16 @@ TEST(Bandai, SamplesStartCanonicalAndPairsShareTheFirstSegmentsFrame) {
   ASSERT_FALSE(path.empty());
   const BvhClip bvh = read_bvh(path);
   const int n1 = p.segments[0].n_frames, n2 = p.segments[1].n_frames;
-  const Sample alone = make_sample(ds.skeleton, bvh.motion, p.first_frame, {{n1, {"x"}}}, ds.feature_options, "", Split::Train);
+  const Sample alone =
+      make_sample(ds.skeleton, bvh.motion, p.first_frame, {{n1, {"x"}}}, ds.feature_options, "", Split::Train);
   for (size_t i = 0; i < alone.features.size(); ++i) ASSERT_EQ(alone.features[i], p.features[i]);
-  const Sample second = make_sample(ds.skeleton, bvh.motion, p.first_frame + n1, {{n2, {"x"}}}, ds.feature_options, "",
-                                    Split::Train);
+  const Sample second =
+      make_sample(ds.skeleton, bvh.motion, p.first_frame + n1, {{n2, {"x"}}}, ds.feature_options, "", Split::Train);
   const float* pair_second = p.frame(n1, D);
   EXPECT_EQ(second.features[1], 0.f);
-  EXPECT_NEAR(std::hypot(second.features[1 + D], second.features[2 + D]), std::hypot(pair_second[1 + D], pair_second[2 + D]),
-              1e-5);  // the same speed in another frame
+  EXPECT_NEAR(std::hypot(second.features[1 + D], second.features[2 + D]),
+              std::hypot(pair_second[1 + D], pair_second[2 + D]),
+              1e-5);                              // the same speed in another frame
   EXPECT_EQ(pair_second[0], second.features[0]);  // root height does not depend on the heading
 }
 

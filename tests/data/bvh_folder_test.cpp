@@ -14,11 +14,16 @@ namespace {
 
 // A CMU-layout two-joint file at 120 fps with `frames` frames; the root walks along Z.
 std::string cmu_bvh(int frames, const std::string& child = "Spine") {
-  std::string s = "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation\n"
-                  " JOINT " + child + "\n {\n  OFFSET 0 10 0\n  CHANNELS 3 Zrotation Yrotation Xrotation\n"
-                  "  End Site\n  {\n   OFFSET 0 5 0\n  }\n }\n}\nMOTION\nFrames: " + std::to_string(frames) +
-                  "\nFrame Time: 0.00833333\n";
-  for (int t = 0; t < frames; ++t) s += "0 90 " + std::to_string(t * 0.5) + " 0 0 0 " + std::to_string(t % 7) + " 0 0\n";
+  std::string s =
+      "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation "
+      "Xrotation\n"
+      " JOINT " +
+      child +
+      "\n {\n  OFFSET 0 10 0\n  CHANNELS 3 Zrotation Yrotation Xrotation\n"
+      "  End Site\n  {\n   OFFSET 0 5 0\n  }\n }\n}\nMOTION\nFrames: " +
+      std::to_string(frames) + "\nFrame Time: 0.00833333\n";
+  for (int t = 0; t < frames; ++t)
+    s += "0 90 " + std::to_string(t * 0.5) + " 0 0 0 " + std::to_string(t % 7) + " 0 0\n";
   return s;
 }
 

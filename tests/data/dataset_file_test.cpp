@@ -161,7 +161,8 @@ TEST(DatasetFile, CorruptFilesGiveBadInput) {
   EXPECT_NE(corrupt_error(with_meta("\"dim\":15", "\"dim\":16")).find("dim"), std::string::npos);
   EXPECT_NE(corrupt_error(with_meta("\"n_frames\":3", "\"n_frames\":4")).find("float count"), std::string::npos);
   EXPECT_NE(corrupt_error(with_meta("\"n_frames\":3", "\"n_frames\":-3")).find("n_frames"), std::string::npos);
-  EXPECT_NE(corrupt_error(with_meta("\"split\":\"test\"", "\"split\":\"dev\"")).find("unknown split"), std::string::npos);
+  EXPECT_NE(corrupt_error(with_meta("\"split\":\"test\"", "\"split\":\"dev\"")).find("unknown split"),
+            std::string::npos);
   EXPECT_NE(corrupt_error(with_meta("\"parents\":[-1,0]", "\"parents\":[-1,5]")).find("parent"), std::string::npos);
   EXPECT_NE(corrupt_error(with_meta("\"name\":\"tiny\"", "\"nom\":\"tiny\"")).find("name"), std::string::npos);
   EXPECT_NE(corrupt_error(with_meta("\"heading\":\"robust\"", "\"heading\":7")).find("heading"), std::string::npos);

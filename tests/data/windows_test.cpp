@@ -62,9 +62,9 @@ TEST(Windows, SplitsAreStratifiedAndDeterministic) {
   const auto splits = assign_splits(items);
   std::map<std::string, std::map<Split, int>> count;
   for (size_t i = 0; i < items.size(); ++i) count[items[i].fallback_key][splits[i]]++;
-  EXPECT_EQ(count["walk"][Split::Val], 3);   // 30 -> 24 / 3 / 3
+  EXPECT_EQ(count["walk"][Split::Val], 3);  // 30 -> 24 / 3 / 3
   EXPECT_EQ(count["walk"][Split::Test], 3);
-  EXPECT_EQ(count["run"][Split::Val], 1);    // two groups of 3 pooled into 6 -> 4 / 1 / 1
+  EXPECT_EQ(count["run"][Split::Val], 1);  // two groups of 3 pooled into 6 -> 4 / 1 / 1
   EXPECT_EQ(count["run"][Split::Test], 1);
   EXPECT_EQ(count["kick"][Split::Train], 2);  // too few to hold any out
   EXPECT_EQ(assign_splits(items), splits);

@@ -17,9 +17,7 @@ torch::Device test_device() {
 }
 
 // betas 0.1..0.4: alphas = 0.9, 0.8, 0.7, 0.6; alphas_cumprod = 0.9, 0.72, 0.504, 0.3024.
-GaussianDiffusion four_steps() {
-  return GaussianDiffusion(make_schedule({0.1, 0.2, 0.3, 0.4}), test_device());
-}
+GaussianDiffusion four_steps() { return GaussianDiffusion(make_schedule({0.1, 0.2, 0.3, 0.4}), test_device()); }
 
 torch::Tensor full(double v, std::vector<int64_t> shape = {2, 3, 5}) {
   return torch::full(shape, v, torch::TensorOptions().dtype(torch::kFloat32).device(test_device()));
@@ -58,8 +56,7 @@ TEST(GaussianDiffusion, SamplePosteriorWithZeroNoiseIsThePosteriorMean) {
   const torch::Tensor x_t = torch::randn({2, 3, 5}).to(test_device());
   const torch::Tensor x0 = torch::randn({2, 3, 5}).to(test_device());
   for (int64_t t = 1; t < 4; ++t)
-    EXPECT_TRUE(torch::equal(d.sample_posterior(x_t, x0, t, torch::zeros_like(x_t)),
-                             d.posterior_mean(x_t, x0, t)));
+    EXPECT_TRUE(torch::equal(d.sample_posterior(x_t, x0, t, torch::zeros_like(x_t)), d.posterior_mean(x_t, x0, t)));
   // unit noise adds the standard deviation sqrt(beta~_t)
   const torch::Tensor step = d.sample_posterior(full(0.0), full(0.0), 3, full(1.0));
   EXPECT_NEAR(step.max().item<double>(), std::sqrt(0.4 * 0.496 / 0.6976), 1e-6);

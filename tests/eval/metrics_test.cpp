@@ -154,7 +154,7 @@ TEST(Jerk, CubicPolynomialHasConstantThirdDifference) {
     const double c = a * f * f * f;
     t.at(f, 0)[0] = c;                             // jerk 6a
     t.at(f, 1)[0] = 2 * c, t.at(f, 1)[2] = 2 * c;  // jerk L1 = 12a + 12a
-    t.at(f, 2)[1] = 5.0 + 3.0 * f * f;              // quadratic: no jerk
+    t.at(f, 2)[1] = 5.0 + 3.0 * f * f;             // quadratic: no jerk
   }
   const auto curve = jerk_curve(t, 2, 8);
   ASSERT_EQ(curve.size(), 5u);
@@ -165,7 +165,7 @@ TEST(Jerk, CubicPolynomialHasConstantThirdDifference) {
 TEST(Jerk, PeakAndAreaOfTheMeanCurve) {
   const TransitionJerk r = transition_jerk({{1, 2, 3}, {3, 2, 1}, {2, 5, 2}}, 1.5);
   ASSERT_EQ(r.mean_curve.size(), 3u);
-  EXPECT_DOUBLE_EQ(r.peak_jerk, 3.0);                            // mean curve {2, 3, 2}
+  EXPECT_DOUBLE_EQ(r.peak_jerk, 3.0);  // mean curve {2, 3, 2}
   EXPECT_DOUBLE_EQ(r.area_under_jerk, 0.5 + 1.5 + 0.5);
   EXPECT_EQ(jerk_window_start(40, 30), 25);
 }

@@ -17,7 +17,8 @@ namespace {
 TEST(EvalProtocol, MotionTrackOfFeaturesMatchesTheSourceMotionJoints) {
   const Dataset d = testing::synthetic_dataset(1, 0, 0, 0);
   const Sample& s = d.clips[0];
-  const MotionTrack t = motion_track(d.skeleton, d.fps, std::vector<double>(s.features.begin(), s.features.end()), d.dim);
+  const MotionTrack t =
+      motion_track(d.skeleton, d.fps, std::vector<double>(s.features.begin(), s.features.end()), d.dim);
   ASSERT_EQ(t.joints.n_frames, s.n_frames());
   ASSERT_EQ(int(t.heading.size()), s.n_frames());
   // Canonicalised by frame 0: the body faces the canonical forward (+Z) there, heading 0.
@@ -89,7 +90,8 @@ TEST(EvalProtocol, EndToEndOnTinyModelsWritesBothTablesForBothStreams) {
     const auto& rows = j["streams"][stream]["rows"];
     ASSERT_EQ(rows.size(), 7u) << stream;
     for (const auto& row : rows)
-      for (const char* key : {"fid", "r_top1", "r_top3", "mm_dist", "diversity", "td", "td_aligned", "peak_jerk", "auj"}) {
+      for (const char* key :
+           {"fid", "r_top1", "r_top3", "mm_dist", "diversity", "td", "td_aligned", "peak_jerk", "auj"}) {
         ASSERT_TRUE(row["metrics"].contains(key)) << stream << " " << row["method"] << " " << key;
         EXPECT_EQ(row["metrics"][key]["reps"], 2);
         EXPECT_TRUE(std::isfinite(row["metrics"][key]["mean"].get<double>()));

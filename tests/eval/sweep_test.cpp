@@ -21,8 +21,9 @@ TEST(Sweep, ParsesKnobsAndRejectsBadValues) {
   EXPECT_EQ(s.knob, "inpaint-frames");
   EXPECT_EQ(s.values, (std::vector<double>{2, 4, 8, 12}));
   EXPECT_EQ(parse_sweep("guidance=1,2.5,3", "--sweep").values, (std::vector<double>{1, 2.5, 3}));
-  for (const char* bad : {"inpaint-frames", "frames=1,2", "inpaint-frames=", "inpaint-frames=0", "inpaint-frames=2.5",
-                          "transition-frames=3", "guidance=-1", "guidance=1,x", "guidance=2,2", "inpaint-frames=1,,2"}) {
+  for (const char* bad :
+       {"inpaint-frames", "frames=1,2", "inpaint-frames=", "inpaint-frames=0", "inpaint-frames=2.5",
+        "transition-frames=3", "guidance=-1", "guidance=1,x", "guidance=2,2", "inpaint-frames=1,,2"}) {
     try {
       parse_sweep(bad, "--sweep");
       ADD_FAILURE() << bad << " was accepted";
@@ -55,7 +56,8 @@ TEST(Sweep, EndToEndOnTinyModelsWritesTableJsonAndFigures) {
   int64_t last_done = 0, last_total = 0;
   o.on_progress = [&](int64_t done, int64_t total, const std::string&) { last_done = done, last_total = total; };
   const SweepSpec spec = parse_sweep("transition-frames=0,2,4", "--sweep");
-  const SweepResult r = run_sweep(trainer.evaluator(), d, paper_methods(nullptr, &pc, sweep_variants(spec, {})), o, spec);
+  const SweepResult r =
+      run_sweep(trainer.evaluator(), d, paper_methods(nullptr, &pc, sweep_variants(spec, {})), o, spec);
   ASSERT_EQ(r.points.size(), 3u);
   EXPECT_EQ(last_done, last_total);
   EXPECT_EQ(last_total, 3 * 2 * 2 * 4);  // values x streams x reps x samples (one row)
@@ -65,14 +67,17 @@ TEST(Sweep, EndToEndOnTinyModelsWritesTableJsonAndFigures) {
   ASSERT_EQ(pngs.size(), 2u);
   for (const auto& png : pngs) EXPECT_GT(std::filesystem::file_size(png), 5000u) << png;
   const std::string md = read_file(out + "/sweep.md");
-  for (const char* needle : {"| - | Real |", "| 0 | PCMDM + compositional |", "| 4 | PCMDM + compositional |", "td_aligned"})
+  for (const char* needle :
+       {"| - | Real |", "| 0 | PCMDM + compositional |", "| 4 | PCMDM + compositional |", "td_aligned"})
     EXPECT_NE(md.find(needle), std::string::npos) << needle;
   const nlohmann::json j = nlohmann::json::parse(read_file(out + "/sweep.json"));
   EXPECT_EQ(j["knob"], "transition-frames");
   ASSERT_EQ(j["points"].size(), 3u);
   EXPECT_EQ(j["points"][2]["value"], 4);
   // The same seeds at every value: L_Tr changes the compositional rows, never the Real row.
-  const auto real = [&](int i) { return j["points"][i]["report"]["streams"]["pairs"]["rows"][0]["metrics"]["fid"]["mean"]; };
+  const auto real = [&](int i) {
+    return j["points"][i]["report"]["streams"]["pairs"]["rows"][0]["metrics"]["fid"]["mean"];
+  };
   EXPECT_EQ(real(0), real(2));
 }
 

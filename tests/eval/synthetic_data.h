@@ -27,7 +27,7 @@ inline Skeleton five_joint_body() {
 }
 
 inline const std::vector<std::string>& synthetic_actions() {
-  static const std::vector<std::string> a = {"walk forward", "turn around",  "jump up",
+  static const std::vector<std::string> a = {"walk forward",   "turn around", "jump up",
                                              "wave left hand", "crouch down", "kick right leg"};
   return a;
 }
@@ -45,12 +45,25 @@ inline Motion synthetic_motion(int a, double omega, int n, std::mt19937_64& rng)
     double yaw = yaw0, height = 1.0;
     Vec3 root{0, 0, 0};
     switch (a) {
-      case 0: root[2] = 0.04 * omega * f * amp, m.rotation(f, 1) = axis_rotation(0, 0.6 * amp * w); break;
-      case 1: yaw += 0.5 * omega * t * amp; break;
-      case 2: height += 0.3 * amp * std::abs(w); break;
-      case 3: m.rotation(f, 4) = axis_rotation(2, 1.0 + 0.8 * amp * w); break;
-      case 4: height -= 0.3 * amp * (1 - std::cos(omega * t)) / 2, m.rotation(f, 3) = axis_rotation(0, 0.5 * amp * (1 - std::cos(omega * t)) / 2); break;
-      case 5: m.rotation(f, 2) = axis_rotation(0, -1.2 * amp * std::max(0.0, w)); break;
+      case 0:
+        root[2] = 0.04 * omega * f * amp, m.rotation(f, 1) = axis_rotation(0, 0.6 * amp * w);
+        break;
+      case 1:
+        yaw += 0.5 * omega * t * amp;
+        break;
+      case 2:
+        height += 0.3 * amp * std::abs(w);
+        break;
+      case 3:
+        m.rotation(f, 4) = axis_rotation(2, 1.0 + 0.8 * amp * w);
+        break;
+      case 4:
+        height -= 0.3 * amp * (1 - std::cos(omega * t)) / 2,
+            m.rotation(f, 3) = axis_rotation(0, 0.5 * amp * (1 - std::cos(omega * t)) / 2);
+        break;
+      case 5:
+        m.rotation(f, 2) = axis_rotation(0, -1.2 * amp * std::max(0.0, w));
+        break;
     }
     m.rotation(f, 0) = axis_rotation(1, yaw);
     root[1] = height;
@@ -61,8 +74,8 @@ inline Motion synthetic_motion(int a, double omega, int n, std::mt19937_64& rng)
 
 // clips_per_text train clips and test_clips test clips per instruction; pairs likewise (both
 // segments of a pair carry the same instruction: a pair is cut from one motion).
-inline Dataset synthetic_dataset(int clips_per_text = 6, int test_clips = 3, int pairs_per_text = 3,
-                                 int test_pairs = 2, uint64_t seed = 1) {
+inline Dataset synthetic_dataset(int clips_per_text = 6, int test_clips = 3, int pairs_per_text = 3, int test_pairs = 2,
+                                 uint64_t seed = 1) {
   Dataset d;
   d.name = "synthetic";
   d.fps = 30;

@@ -52,8 +52,8 @@ TEST(TransitionDistance, CompositionalBelowInpaintingBelowIndependentOnTheShippe
   RecordProperty("td_independent", std::to_string(td["independent"]));
   RecordProperty("td_inpainting", std::to_string(td["inpainting"]));
   RecordProperty("td_compositional", std::to_string(td["compositional"]));
-  std::cout << "mean Transition Distance (m): independent " << td["independent"] << ", inpainting "
-            << td["inpainting"] << ", compositional " << td["compositional"] << "\n";
+  std::cout << "mean Transition Distance (m): independent " << td["independent"] << ", inpainting " << td["inpainting"]
+            << ", compositional " << td["compositional"] << "\n";
   EXPECT_LT(td["compositional"], td["inpainting"]);
   EXPECT_LT(td["inpainting"], td["independent"]);
 }

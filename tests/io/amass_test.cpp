@@ -66,7 +66,7 @@ TEST(Amass, AcceptsBody66ValuesAndTheOtherFrameRateKey) {
   EXPECT_EQ(a.source_fps, 60.0);
   EXPECT_EQ(a.motion.n_frames, 4);
   auto value = [](int i) { return 0.001 * double(i % 97); };  // as small_amass fills them
-  const int k = 2 * 66 + 3 * 21;  // frame 2, joint 21
+  const int k = 2 * 66 + 3 * 21;                              // frame 2, joint 21
   EXPECT_EQ(a.motion.rotation(2, 21), axis_angle_to_matrix({value(k), value(k + 1), value(k + 2)}));
   EXPECT_EQ(a.motion.root_positions[3][1], 0.01 * 10);
 }

@@ -75,7 +75,8 @@ void expect_same_motion(const BvhClip& a, const BvhClip& b) {
   for (int j = 1; j < a.skeleton.n_joints(); ++j)
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(a.skeleton.offsets[j][k], b.skeleton.offsets[j][k], 1e-6);
   for (size_t i = 0; i < a.motion.rotations.size(); ++i)
-    for (int k = 0; k < 9; ++k) ASSERT_NEAR(a.motion.rotations[i][k], b.motion.rotations[i][k], 1e-6) << "rotation " << i;
+    for (int k = 0; k < 9; ++k)
+      ASSERT_NEAR(a.motion.rotations[i][k], b.motion.rotations[i][k], 1e-6) << "rotation " << i;
   for (int t = 0; t < a.motion.n_frames; ++t)
     for (int k = 0; k < 3; ++k) ASSERT_NEAR(a.motion.root_positions[t][k], b.motion.root_positions[t][k], 1e-6);
   const auto pa = forward_kinematics(a.skeleton, a.motion), pb = forward_kinematics(b.skeleton, b.motion);
@@ -108,10 +109,17 @@ TEST(Bvh, RotationChannelsComposeInChannelOrder) {
   expect_matrix(c.motion.rotation(1, 3), {0, -1, 0, 1, 0, 0, 0, 0, 1}, 1e-12);
   // Frame 2: "Z Y X" channels mean R = Rz(10) Ry(20) Rx(30) (intrinsic, channel order).
   const double z = 10 * M_PI / 180, y = 20 * M_PI / 180, x = 30 * M_PI / 180;
-  const double cz = std::cos(z), sz = std::sin(z), cy = std::cos(y), sy = std::sin(y), cx = std::cos(x), sx = std::sin(x);
-  const Mat3 want{cz * cy, cz * sy * sx - sz * cx, cz * sy * cx + sz * sx,
-                  sz * cy, sz * sy * sx + cz * cx, sz * sy * cx - cz * sx,
-                  -sy,     cy * sx,                cy * cx};
+  const double cz = std::cos(z), sz = std::sin(z), cy = std::cos(y), sy = std::sin(y), cx = std::cos(x),
+               sx = std::sin(x);
+  const Mat3 want{cz * cy,
+                  cz * sy * sx - sz * cx,
+                  cz * sy * cx + sz * sx,
+                  sz * cy,
+                  sz * sy * sx + cz * cx,
+                  sz * sy * cx - cz * sx,
+                  -sy,
+                  cy * sx,
+                  cy * cx};
   expect_matrix(c.motion.rotation(2, 0), want, 1e-12);
 }
 
@@ -141,9 +149,12 @@ TEST(Bvh, CmuLayoutRoundTripsThroughWriter) {
 TEST(Bvh, CrlfTabsAndExtraWhitespaceParseTheSame) {
   std::string messy;
   for (char ch : std::string(kCmu)) {
-    if (ch == '\n') messy += "  \t\r\n";
-    else if (ch == ' ') messy += " \t ";
-    else messy += ch;
+    if (ch == '\n')
+      messy += "  \t\r\n";
+    else if (ch == ' ')
+      messy += " \t ";
+    else
+      messy += ch;
   }
   messy = "\n\n  " + messy + "\r\n\r\n";
   expect_same_motion(parse(kCmu), parse(messy));
@@ -251,7 +262,8 @@ Frame Time: 0.0333333
   // Frame 1: the root turns R_y(90) (x -> -z) and sits at (0,0,20); Hips at (1,90,0) locally
   // lands at (0, 90, 19), and its orientation is R_y(90) R_z(90).
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(c.motion.root_positions[1][k], (Vec3{0, 90, 19})[k], 1e-12);
-  expect_matrix(c.motion.rotation(1, 0), matmul(Mat3{0, 0, 1, 0, 1, 0, -1, 0, 0}, Mat3{0, -1, 0, 1, 0, 0, 0, 0, 1}), 1e-12);
+  expect_matrix(c.motion.rotation(1, 0), matmul(Mat3{0, 0, 1, 0, 1, 0, -1, 0, 0}, Mat3{0, -1, 0, 1, 0, 0, 0, 0, 1}),
+                1e-12);
   // Kept, Hips' moving position channels are not representable (its offset is its first frame's
   // position), so the two skeletons agree on frame 0 only.
   const auto a = forward_kinematics(kept.skeleton, kept.motion), b = forward_kinematics(c.skeleton, c.motion);
@@ -301,7 +313,8 @@ TEST(Bvh, BandaiClipRoundTripsThroughFile) {
 TEST(Bvh, ChainOf1024JointsParsesWithoutRecursionAnd1025IsRefused) {
   auto chain = [](int n) {
     std::string s = "HIERARCHY\nROOT j0\n{\nOFFSET 0 0 0\nCHANNELS 3 Zrotation Xrotation Yrotation\n";
-    for (int j = 1; j < n; ++j) s += "JOINT j" + std::to_string(j) + "\n{\nOFFSET 0 1 0\nCHANNELS 3 Zrotation Xrotation Yrotation\n";
+    for (int j = 1; j < n; ++j)
+      s += "JOINT j" + std::to_string(j) + "\n{\nOFFSET 0 1 0\nCHANNELS 3 Zrotation Xrotation Yrotation\n";
     s += std::string(size_t(n), '}') + "\nMOTION\nFrames: 1\nFrame Time: 0.1\n";
     for (int j = 0; j < n; ++j) s += "0 0 0 ";
     return s + "\n";
@@ -364,7 +377,8 @@ TEST(Bvh, MalformedInputsGiveBadInputNamingFileAndLine) {
       {replaced("MOTION", "ROOT Other\n{\n}\nMOTION"), "more than one ROOT"},
       {replaced("MOTION", "STUFF"), "expected MOTION after the hierarchy"},
       {replaced("End Site", "End Zone"), "expected 'End Site'"},
-      {"HIERARCHY\nROOT a\n{\nOFFSET 0 0 0\nCHANNELS 0\n}\nMOTION\nFrames: 1\nFrame Time: 1\n\n", "no joint has CHANNELS"},
+      {"HIERARCHY\nROOT a\n{\nOFFSET 0 0 0\nCHANNELS 0\n}\nMOTION\nFrames: 1\nFrame Time: 1\n\n",
+       "no joint has CHANNELS"},
       {"HIERARCHY\nROOT " + std::string(2000, 'a') + "\n", "longer than 1024"},
       {replaced("1.5 91 2.5", "1.5 91 2.5" + std::string(5u << 20, ' ')), "line 30: line longer than 4 MiB"},
       {std::string("HIERARCHY\nROOT a\n{\nOFFSET 0 0 0\nCHANNELS 1 Xrotation\n") +
@@ -401,9 +415,15 @@ TEST(Bvh, RandomEditsParseOrThrowBadInput) {
     for (int e = 0; e < edits; ++e) {
       const size_t at = rng() % (s.size() + 1);
       switch (rng() % 3) {
-        case 0: if (at < s.size()) s.erase(at, 1 + rng() % 8); break;
-        case 1: s.insert(at, 1, alphabet[rng() % alphabet.size()]); break;
-        default: if (at < s.size()) s[at] = static_cast<char>(rng() % 256); break;
+        case 0:
+          if (at < s.size()) s.erase(at, 1 + rng() % 8);
+          break;
+        case 1:
+          s.insert(at, 1, alphabet[rng() % alphabet.size()]);
+          break;
+        default:
+          if (at < s.size()) s[at] = static_cast<char>(rng() % 256);
+          break;
       }
     }
     try {

@@ -102,7 +102,8 @@ std::vector<float> floats_of(const json& doc, const std::string& bin, int access
   const json& a = doc["accessors"][accessor];
   const json& v = doc["bufferViews"][a["bufferView"].get<int>()];
   const size_t at = v.value("byteOffset", 0) + a.value("byteOffset", 0);
-  const int n = a["count"].get<int>() * std::map<std::string, int>{{"SCALAR", 1}, {"VEC3", 3}, {"VEC4", 4}, {"MAT4", 16}}[a["type"]];
+  const int n = a["count"].get<int>() *
+                std::map<std::string, int>{{"SCALAR", 1}, {"VEC3", 3}, {"VEC4", 4}, {"MAT4", 16}}[a["type"]];
   std::vector<float> out(n);
   std::memcpy(out.data(), bin.data() + at, 4 * size_t(n));
   return out;
@@ -110,7 +111,8 @@ std::vector<float> floats_of(const json& doc, const std::string& bin, int access
 
 double quaternion_distance_up_to_sign(const Quat& a, const Quat& b) {
   double plus = 0, minus = 0;
-  for (int k = 0; k < 4; ++k) plus = std::max(plus, std::abs(a[k] - b[k])), minus = std::max(minus, std::abs(a[k] + b[k]));
+  for (int k = 0; k < 4; ++k)
+    plus = std::max(plus, std::abs(a[k] - b[k])), minus = std::max(minus, std::abs(a[k] + b[k]));
   return std::min(plus, minus);
 }
 
@@ -130,7 +132,9 @@ TEST(Gltf, RoundTripGivesBackSkeletonAndMotion) {
     EXPECT_NEAR(g.times[t], t / 25.0, 1e-6);
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(g.root_translations[t][k], m.root_positions[t][k] * 0.01, 1e-6);
     for (int j = 0; j < 4; ++j)
-      EXPECT_LT(quaternion_distance_up_to_sign(g.rotations[size_t(t) * 4 + j], axis_angle_to_quaternion(axis_angle(j, t))), 1e-5)
+      EXPECT_LT(
+          quaternion_distance_up_to_sign(g.rotations[size_t(t) * 4 + j], axis_angle_to_quaternion(axis_angle(j, t))),
+          1e-5)
           << "joint " << j << " frame " << t;
   }
 }
@@ -194,7 +198,8 @@ TEST(Gltf, SkinBindsTheRestPoseAndMeshNodeIsASceneRoot) {
   // The body: every vertex weighted fully to one joint; the Head's box runs to its End Site (12 cm).
   const json& prim = doc["meshes"][0]["primitives"][0];
   const std::vector<float> weights = floats_of(doc, bin, prim["attributes"]["WEIGHTS_0"]);
-  for (size_t i = 0; i < weights.size(); i += 4) EXPECT_EQ(weights[i] + weights[i + 1] + weights[i + 2] + weights[i + 3], 1.f);
+  for (size_t i = 0; i < weights.size(); i += 4)
+    EXPECT_EQ(weights[i] + weights[i + 1] + weights[i + 2] + weights[i + 3], 1.f);
   const json& pos = doc["accessors"][prim["attributes"]["POSITION"].get<int>()];
   EXPECT_NEAR(pos["max"][1].get<double>(), 1.52, 0.05);  // head end site at 1.40 + 0.12 m
 }
@@ -217,7 +222,8 @@ TEST(Gltf, WriterRefusesWhatGltfCannotHold) {
 
 TEST(Gltf, TruncatedFilesAreBadInput) {
   const std::string glb = format_glb(small_skeleton(), small_motion());
-  for (size_t n : {size_t(0), size_t(4), size_t(11), size_t(12), size_t(19), size_t(20), glb.size() / 2, glb.size() - 1})
+  for (size_t n :
+       {size_t(0), size_t(4), size_t(11), size_t(12), size_t(19), size_t(20), glb.size() / 2, glb.size() - 1})
     error_of(glb.substr(0, n));
   // Truncated with the header's length fixed up: the chunk now runs past the end.
   std::string cut = glb.substr(0, glb.size() - 8);
@@ -255,14 +261,22 @@ TEST(Gltf, AccessorsOutsideTheirDataAreBadInput) {
     edit(d);
     return error_of(pack(d, bin));
   };
-  EXPECT_NE(edited([&](json& d) { d["accessors"][input]["count"] = 11; }).find("run past bufferView"), std::string::npos);
-  EXPECT_NE(edited([&](json& d) { d["accessors"][rotation]["byteOffset"] = 4; }).find("run past bufferView"), std::string::npos);
+  EXPECT_NE(edited([&](json& d) { d["accessors"][input]["count"] = 11; }).find("run past bufferView"),
+            std::string::npos);
+  EXPECT_NE(edited([&](json& d) { d["accessors"][rotation]["byteOffset"] = 4; }).find("run past bufferView"),
+            std::string::npos);
   EXPECT_NE(edited([&](json& d) { d["accessors"][input]["count"] = 0; }).find("count"), std::string::npos);
-  EXPECT_NE(edited([&](json& d) { d["accessors"][input]["bufferView"] = 999; }).find("not in \"bufferViews\""), std::string::npos);
-  EXPECT_NE(edited([&](json& d) { d["bufferViews"][d["accessors"][input]["bufferView"].get<int>()]["byteOffset"] = bin.size() - 4; }).find("runs past the buffer"), std::string::npos);
-  EXPECT_NE(edited([&](json& d) { d["accessors"][rotation]["componentType"] = 5123; }).find("FLOAT"), std::string::npos);
+  EXPECT_NE(edited([&](json& d) { d["accessors"][input]["bufferView"] = 999; }).find("not in \"bufferViews\""),
+            std::string::npos);
+  EXPECT_NE(edited([&](json& d) {
+              d["bufferViews"][d["accessors"][input]["bufferView"].get<int>()]["byteOffset"] = bin.size() - 4;
+            }).find("runs past the buffer"),
+            std::string::npos);
+  EXPECT_NE(edited([&](json& d) { d["accessors"][rotation]["componentType"] = 5123; }).find("FLOAT"),
+            std::string::npos);
   EXPECT_NE(edited([&](json& d) { d["accessors"][rotation]["type"] = "VEC3"; }).find("VEC4"), std::string::npos);
-  EXPECT_NE(edited([&](json& d) { d["buffers"][0]["byteLength"] = bin.size() + 4; }).find("BIN chunk"), std::string::npos);
+  EXPECT_NE(edited([&](json& d) { d["buffers"][0]["byteLength"] = bin.size() + 4; }).find("BIN chunk"),
+            std::string::npos);
   EXPECT_NE(edited([&](json& d) { d["accessors"][input]["count"] = -1; }).find("count"), std::string::npos);
   EXPECT_NE(edited([&](json& d) { d["accessors"][input]["count"] = 2.5; }).find("integer"), std::string::npos);
 }
@@ -275,8 +289,11 @@ TEST(Gltf, AliasedAccessorsCannotAskForMoreThanTheFileHolds) {
   const int rotation = doc["animations"][0]["samplers"][0]["output"];
   // A BIN of the times (40 bytes) and one joint's rotations (160 bytes), read by all 4 joints.
   json d = doc;
-  const auto view_of = [&](int accessor) { return doc["bufferViews"][doc["accessors"][accessor]["bufferView"].get<int>()]; };
-  const std::string small_bin = bin.substr(view_of(input)["byteOffset"], 40) + bin.substr(view_of(rotation)["byteOffset"], 160);
+  const auto view_of = [&](int accessor) {
+    return doc["bufferViews"][doc["accessors"][accessor]["bufferView"].get<int>()];
+  };
+  const std::string small_bin =
+      bin.substr(view_of(input)["byteOffset"], 40) + bin.substr(view_of(rotation)["byteOffset"], 160);
   d["buffers"][0]["byteLength"] = 200;
   d["bufferViews"] = {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 40}},
                       {{"buffer", 0}, {"byteOffset", 40}, {"byteLength", 160}}};
@@ -300,20 +317,32 @@ TEST(Gltf, HierarchiesAndAnimationsOutsideWhatTheWriterWritesAreBadInput) {
     edit(d);
     return error_of(pack(d, bin));
   };
-  EXPECT_NE(edited([](json& d) { d["nodes"][3]["children"] = json::array({1}); }).find("more than one parent"), std::string::npos);
-  EXPECT_NE(edited([](json& d) { d["nodes"][0].erase("children"); d["nodes"][3]["children"] = json::array({1}); }).find("cycle"),
+  EXPECT_NE(edited([](json& d) { d["nodes"][3]["children"] = json::array({1}); }).find("more than one parent"),
             std::string::npos);
-  EXPECT_NE(edited([](json& d) { d["nodes"][2]["children"] = json::array({2}); }).find("its own child"), std::string::npos);
-  EXPECT_NE(edited([](json& d) { d["skins"][0]["joints"] = json::array({1, 3, 2, 4}); }).find("comes after"), std::string::npos);
+  EXPECT_NE(edited([](json& d) {
+              d["nodes"][0].erase("children");
+              d["nodes"][3]["children"] = json::array({1});
+            }).find("cycle"),
+            std::string::npos);
+  EXPECT_NE(edited([](json& d) { d["nodes"][2]["children"] = json::array({2}); }).find("its own child"),
+            std::string::npos);
+  EXPECT_NE(edited([](json& d) {
+              d["skins"][0]["joints"] = json::array({1, 3, 2, 4});
+            }).find("comes after"),
+            std::string::npos);
   EXPECT_NE(edited([](json& d) { d["nodes"][2]["name"] = "Hips"; }).find("appears twice"), std::string::npos);
   EXPECT_NE(edited([](json& d) { d["nodes"][2]["scale"] = {1, 2, 1}; }).find("scale"), std::string::npos);
   EXPECT_NE(edited([](json& d) { d["nodes"][2]["translation"] = {0, 1e9, 0}; }).find("1000 km"), std::string::npos);
-  EXPECT_NE(edited([](json& d) { d["animations"][0]["samplers"][1]["interpolation"] = "STEP"; }).find("LINEAR"), std::string::npos);
-  EXPECT_NE(edited([](json& d) { d["animations"][0]["channels"].erase(2); }).find("no rotation channel"), std::string::npos);
-  EXPECT_NE(edited([](json& d) { d["animations"][0]["channels"][4]["target"]["node"] = 2; }).find("other than the root"),
+  EXPECT_NE(edited([](json& d) { d["animations"][0]["samplers"][1]["interpolation"] = "STEP"; }).find("LINEAR"),
             std::string::npos);
-  EXPECT_NE(edited([](json& d) { d["animations"][0]["channels"][0]["target"]["path"] = "scale"; }).find("not supported"),
+  EXPECT_NE(edited([](json& d) { d["animations"][0]["channels"].erase(2); }).find("no rotation channel"),
             std::string::npos);
+  EXPECT_NE(
+      edited([](json& d) { d["animations"][0]["channels"][4]["target"]["node"] = 2; }).find("other than the root"),
+      std::string::npos);
+  EXPECT_NE(
+      edited([](json& d) { d["animations"][0]["channels"][0]["target"]["path"] = "scale"; }).find("not supported"),
+      std::string::npos);
   EXPECT_NE(edited([](json& d) { d.erase("animations"); }).find("animations"), std::string::npos);
   EXPECT_NE(edited([](json& d) { d["buffers"][0]["uri"] = "x.bin"; }).find("external"), std::string::npos);
 }
@@ -349,7 +378,8 @@ TEST(Gltf, KhronosValidatorReportsNoErrors) {
     EXPECT_EQ(report["numWarnings"], 0) << f << ": " << out;
   }
   std::filesystem::remove_all(dir);
-  if (bandai.empty()) GTEST_SKIP() << "checked the small skeleton only: Bandai data not found under ../shared/data/bandai";
+  if (bandai.empty())
+    GTEST_SKIP() << "checked the small skeleton only: Bandai data not found under ../shared/data/bandai";
 }
 
 TEST(Gltf, BlenderImportsEveryJointAsABoneOverTheFullFrameRange) {
@@ -369,7 +399,8 @@ TEST(Gltf, BlenderImportsEveryJointAsABoneOverTheFullFrameRange) {
   const std::vector<Vec3> p = forward_kinematics(clip.skeleton, clip.motion);
   const int J = clip.skeleton.n_joints();
   const double m = clip.skeleton.metres_per_unit;
-  for (auto [frame, t] : {std::pair{imported.action_first, 0}, std::pair{imported.action_last, clip.motion.n_frames - 1}}) {
+  for (auto [frame, t] :
+       {std::pair{imported.action_first, 0}, std::pair{imported.action_last, clip.motion.n_frames - 1}}) {
     for (int j = 0; j < J; ++j) {
       auto it = imported.heads.find({frame, clip.skeleton.names[j]});
       ASSERT_NE(it, imported.heads.end()) << clip.skeleton.names[j] << "\n" << imported.output;

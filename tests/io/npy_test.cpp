@@ -53,14 +53,19 @@ void expect_bad_input(F f, std::initializer_list<std::string> fragments) {
 
 TEST(Npy, LoadsEveryReferenceTestvectorWithItsShape) {
   PCMDM_REQUIRE_SHARED(dir, "testvectors");
-  const std::pair<const char*, std::vector<int64_t>> files[] = {
-      {"schedule_cosine_T1000.npy", {1000, 6}}, {"respaced_50.npy", {50}},
-      {"respaced_50_betas.npy", {50}},          {"respaced_ddim50.npy", {50}},
-      {"rot_aa.npy", {10, 3}},                  {"rot_matrix.npy", {10, 3, 3}},
-      {"rot_6d.npy", {10, 6}},                  {"rot_6d_back.npy", {10, 3, 3}},
-      {"amass90_poses_aa.npy", {90, 22, 3}},    {"amass90_trans.npy", {90, 3}},
-      {"amass90_features.npy", {90, 135}},      {"amass90_inverse_rots.npy", {90, 22, 3, 3}},
-      {"amass90_inverse_trans.npy", {90, 3}}};
+  const std::pair<const char*, std::vector<int64_t>> files[] = {{"schedule_cosine_T1000.npy", {1000, 6}},
+                                                                {"respaced_50.npy", {50}},
+                                                                {"respaced_50_betas.npy", {50}},
+                                                                {"respaced_ddim50.npy", {50}},
+                                                                {"rot_aa.npy", {10, 3}},
+                                                                {"rot_matrix.npy", {10, 3, 3}},
+                                                                {"rot_6d.npy", {10, 6}},
+                                                                {"rot_6d_back.npy", {10, 3, 3}},
+                                                                {"amass90_poses_aa.npy", {90, 22, 3}},
+                                                                {"amass90_trans.npy", {90, 3}},
+                                                                {"amass90_features.npy", {90, 135}},
+                                                                {"amass90_inverse_rots.npy", {90, 22, 3, 3}},
+                                                                {"amass90_inverse_trans.npy", {90, 3}}};
   for (const auto& [name, shape] : files) {
     const NpyArray a = read_npy(dir + "/" + name);
     EXPECT_EQ(a.shape, shape) << name;
@@ -132,12 +137,12 @@ TEST(Npy, ReadsBoolUint8AndInt32) {
   const NpyArray b = parse_npy(
       hand_made_npy("{'descr': '|b1', 'fortran_order': False, 'shape': (3,), }", std::string("\1\0\1", 3)), "b.npy");
   EXPECT_EQ(b.as_int64(), (std::vector<int64_t>{1, 0, 1}));
-  const NpyArray u = parse_npy(
-      hand_made_npy("{'descr': '|u1', 'fortran_order': False, 'shape': (2,), }", "\xff\x02"), "u.npy");
+  const NpyArray u =
+      parse_npy(hand_made_npy("{'descr': '|u1', 'fortran_order': False, 'shape': (2,), }", "\xff\x02"), "u.npy");
   EXPECT_EQ(u.as_double(), (std::vector<double>{255, 2}));
-  const NpyArray i = parse_npy(hand_made_npy("{'shape': (1,), 'fortran_order': False, 'descr': '<i4'}",
-                                             std::string("\xfe\xff\xff\xff", 4)),
-                               "i.npy");
+  const NpyArray i = parse_npy(
+      hand_made_npy("{'shape': (1,), 'fortran_order': False, 'descr': '<i4'}", std::string("\xfe\xff\xff\xff", 4)),
+      "i.npy");
   EXPECT_EQ(i.as_int64(), (std::vector<int64_t>{-2}));
 }
 
@@ -153,65 +158,91 @@ TEST(Npy, ReadsUnicodeStringsAsUtf8) {
 }
 
 TEST(Npy, RefusesFortranOrder) {
-  expect_bad_input([] { parse_npy(hand_made_npy("{'descr': '<f8', 'fortran_order': True, 'shape': (2,), }",
-                                                doubles({1, 2})), "fortran.npy"); },
-                   {"fortran.npy", "Fortran"});
+  expect_bad_input(
+      [] {
+        parse_npy(hand_made_npy("{'descr': '<f8', 'fortran_order': True, 'shape': (2,), }", doubles({1, 2})),
+                  "fortran.npy");
+      },
+      {"fortran.npy", "Fortran"});
 }
 
 TEST(Npy, RefusesPickledObjectArrays) {
-  expect_bad_input([] { parse_npy(hand_made_npy("{'descr': '|O', 'fortran_order': False, 'shape': (1,), }",
-                                                "\x80\x04"), "pickle.npy"); },
-                   {"pickle.npy", "object"});
+  expect_bad_input(
+      [] {
+        parse_npy(hand_made_npy("{'descr': '|O', 'fortran_order': False, 'shape': (1,), }", "\x80\x04"), "pickle.npy");
+      },
+      {"pickle.npy", "object"});
 }
 
 TEST(Npy, RefusesBigEndian) {
-  expect_bad_input([] { parse_npy(hand_made_npy("{'descr': '>f8', 'fortran_order': False, 'shape': (1,), }",
-                                                doubles({1})), "be.npy"); },
-                   {"be.npy", "big-endian"});
+  expect_bad_input(
+      [] {
+        parse_npy(hand_made_npy("{'descr': '>f8', 'fortran_order': False, 'shape': (1,), }", doubles({1})), "be.npy");
+      },
+      {"be.npy", "big-endian"});
 }
 
 TEST(Npy, RefusesTruncatedData) {
-  expect_bad_input([] { parse_npy(hand_made_npy("{'descr': '<f8', 'fortran_order': False, 'shape': (10,), }",
-                                                doubles({1, 2, 3})), "short.npy"); },
-                   {"short.npy", "truncated", "80 bytes"});
+  expect_bad_input(
+      [] {
+        parse_npy(hand_made_npy("{'descr': '<f8', 'fortran_order': False, 'shape': (10,), }", doubles({1, 2, 3})),
+                  "short.npy");
+      },
+      {"short.npy", "truncated", "80 bytes"});
 }
 
 TEST(Npy, RefusesShapeThatDisagreesWithByteCount) {
-  expect_bad_input([] { parse_npy(hand_made_npy("{'descr': '<f8', 'fortran_order': False, 'shape': (1,), }",
-                                                doubles({1, 2})), "long.npy"); },
-                   {"long.npy", "8 data bytes", "16"});
+  expect_bad_input(
+      [] {
+        parse_npy(hand_made_npy("{'descr': '<f8', 'fortran_order': False, 'shape': (1,), }", doubles({1, 2})),
+                  "long.npy");
+      },
+      {"long.npy", "8 data bytes", "16"});
 }
 
 TEST(Npy, RefusesShapeWhoseProductOverflows) {
   expect_bad_input(
-      [] { parse_npy(hand_made_npy("{'descr': '<f8', 'fortran_order': False, 'shape': (4294967296, 4294967296, 4), }",
-                                   doubles({1})), "huge.npy"); },
+      [] {
+        parse_npy(hand_made_npy("{'descr': '<f8', 'fortran_order': False, 'shape': (4294967296, 4294967296, 4), }",
+                                doubles({1})),
+                  "huge.npy");
+      },
       {"huge.npy", "overflow"});
   expect_bad_input(
-      [] { parse_npy(hand_made_npy("{'descr': '<f8', 'fortran_order': False, 'shape': (2305843009213693952,), }",
-                                   doubles({1})), "huge2.npy"); },
+      [] {
+        parse_npy(
+            hand_made_npy("{'descr': '<f8', 'fortran_order': False, 'shape': (2305843009213693952,), }", doubles({1})),
+            "huge2.npy");
+      },
       {"huge2.npy", "overflow"});
 }
 
 TEST(Npy, RefusesHeaderOver64KiB) {
   std::string dict = "{'descr': '<f8', 'fortran_order': False, 'shape': (1,), }" + std::string(70000, ' ');
-  expect_bad_input([&] { parse_npy(hand_made_npy(dict, doubles({1}), 2), "bighead.npy"); },
-                   {"bighead.npy", "64 KiB"});
+  expect_bad_input([&] { parse_npy(hand_made_npy(dict, doubles({1}), 2), "bighead.npy"); }, {"bighead.npy", "64 KiB"});
 }
 
 TEST(Npy, RefusesNonNpyBytesAndBrokenHeaders) {
   expect_bad_input([] { parse_npy("PK\3\4 not numpy", "zip.npy"); }, {"zip.npy", "magic"});
   expect_bad_input([] { parse_npy(hand_made_npy("{'descr': '<f8', 'shape': (1,), }", doubles({1})), "k.npy"); },
                    {"k.npy", "fortran_order"});
-  expect_bad_input([] { parse_npy(hand_made_npy("{'descr': '<f8', 'fortran_order': False, 'shape': (-1,), }",
-                                                doubles({1})), "neg.npy"); },
-                   {"neg.npy", "shape"});
-  expect_bad_input([] { parse_npy(hand_made_npy("{'descr': [('a', '<f8')], 'fortran_order': False, 'shape': (1,), }",
-                                                doubles({1})), "rec.npy"); },
-                   {"rec.npy", "structured"});
-  expect_bad_input([] { parse_npy(hand_made_npy("{'descr': '<c16', 'fortran_order': False, 'shape': (1,), }",
-                                                doubles({1, 2})), "c.npy"); },
-                   {"c.npy", "unsupported dtype"});
+  expect_bad_input(
+      [] {
+        parse_npy(hand_made_npy("{'descr': '<f8', 'fortran_order': False, 'shape': (-1,), }", doubles({1})), "neg.npy");
+      },
+      {"neg.npy", "shape"});
+  expect_bad_input(
+      [] {
+        parse_npy(hand_made_npy("{'descr': [('a', '<f8')], 'fortran_order': False, 'shape': (1,), }", doubles({1})),
+                  "rec.npy");
+      },
+      {"rec.npy", "structured"});
+  expect_bad_input(
+      [] {
+        parse_npy(hand_made_npy("{'descr': '<c16', 'fortran_order': False, 'shape': (1,), }", doubles({1, 2})),
+                  "c.npy");
+      },
+      {"c.npy", "unsupported dtype"});
   const std::string good = hand_made_npy("{'descr': '<f8', 'fortran_order': False, 'shape': (1,), }", doubles({1}));
   expect_bad_input([&] { parse_npy(good.substr(0, 40), "cut.npy"); }, {"cut.npy", "truncated"});
 }
@@ -289,8 +320,7 @@ std::string zip_with_member(const std::string& name, const std::string& bytes) {
 }
 
 TEST(Npz, MemberErrorsNameTheArchiveAndMember) {
-  const std::string fortran =
-      hand_made_npy("{'descr': '<f8', 'fortran_order': True, 'shape': (1,), }", doubles({1}));
+  const std::string fortran = hand_made_npy("{'descr': '<f8', 'fortran_order': True, 'shape': (1,), }", doubles({1}));
   expect_bad_input([&] { parse_npz(zip_with_member("poses.npy", fortran), "arch.npz"); },
                    {"arch.npz:poses.npy", "Fortran"});
 }

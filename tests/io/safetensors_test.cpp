@@ -49,9 +49,9 @@ void expect_refused(const std::string& bytes, const std::string& what) {
 TEST(SafeTensors, HalfPrecisionConversionsMatchHandComputedBits) {
   EXPECT_EQ(f16_to_float(0x3c00), 1.0f);
   EXPECT_EQ(f16_to_float(0xc000), -2.0f);
-  EXPECT_EQ(f16_to_float(0x7bff), 65504.0f);                     // largest half
-  EXPECT_EQ(f16_to_float(0x0001), std::ldexp(1.0f, -24));        // smallest subnormal
-  EXPECT_EQ(f16_to_float(0x0400), std::ldexp(1.0f, -14));        // smallest normal
+  EXPECT_EQ(f16_to_float(0x7bff), 65504.0f);                        // largest half
+  EXPECT_EQ(f16_to_float(0x0001), std::ldexp(1.0f, -24));           // smallest subnormal
+  EXPECT_EQ(f16_to_float(0x0400), std::ldexp(1.0f, -14));           // smallest normal
   EXPECT_EQ(f16_to_float(0x3555), 1.0f / 4 * (1 + 341.0f / 1024));  // 0.333251953125
   EXPECT_TRUE(std::isinf(f16_to_float(0x7c00)));
   EXPECT_TRUE(std::isnan(f16_to_float(0x7e00)));
@@ -60,9 +60,9 @@ TEST(SafeTensors, HalfPrecisionConversionsMatchHandComputedBits) {
   EXPECT_EQ(float_to_f16(1.0f + std::ldexp(1.0f, -11)), 0x3c00);      // tie: to even
   EXPECT_EQ(float_to_f16(1.0f + 3 * std::ldexp(1.0f, -11)), 0x3c02);  // tie: to even (up)
   EXPECT_EQ(float_to_f16(65519.0f), 0x7bff);
-  EXPECT_EQ(float_to_f16(65520.0f), 0x7c00);                           // rounds to infinity
-  EXPECT_EQ(float_to_f16(3 * std::ldexp(1.0f, -25)), 0x0002);          // subnormal tie 1.5 -> 2
-  EXPECT_EQ(float_to_f16(std::ldexp(1.0f, -25)), 0x0000);              // subnormal tie 0.5 -> 0
+  EXPECT_EQ(float_to_f16(65520.0f), 0x7c00);                   // rounds to infinity
+  EXPECT_EQ(float_to_f16(3 * std::ldexp(1.0f, -25)), 0x0002);  // subnormal tie 1.5 -> 2
+  EXPECT_EQ(float_to_f16(std::ldexp(1.0f, -25)), 0x0000);      // subnormal tie 0.5 -> 0
   EXPECT_EQ(bf16_to_float(0x3f80), 1.0f);
   EXPECT_EQ(bf16_to_float(0x4049), 3.140625f);
   EXPECT_EQ(float_to_bf16(3.14159265f), 0x4049);
@@ -75,7 +75,7 @@ TEST(SafeTensors, SerializedBytesFollowTheFormat) {
   f.tensors["x"] = SafeTensor::from_float({1.0f, 2.0f}, {2});
   const std::string bytes = serialize_safetensors(f);
   const std::string header = R"({"x":{"data_offsets":[0,8],"dtype":"F32","shape":[2]}})";  // 54 chars
-  const std::string padded = header + std::string(2, ' ');                                   // to 56
+  const std::string padded = header + std::string(2, ' ');                                 // to 56
   EXPECT_EQ(bytes, make_file(padded, floats({1.0f, 2.0f})));
 }
 
@@ -119,9 +119,8 @@ TEST(SafeTensors, RoundTripKeepsDtypesShapesBytesAndMetadata) {
 
 TEST(SafeTensors, ParsesHandWrittenFileWithPaddingAndUnsortedOffsets) {
   // "b" is stored before "a" in the data; the header is padded with spaces, as writers do.
-  const std::string header =
-      R"({"__metadata__":{"format":"pt"},"a":{"dtype":"F32","shape":[1],"data_offsets":[8,12]},)"
-      R"("b":{"dtype":"I32","shape":[2],"data_offsets":[0,8]}}    )";
+  const std::string header = R"({"__metadata__":{"format":"pt"},"a":{"dtype":"F32","shape":[1],"data_offsets":[8,12]},)"
+                             R"("b":{"dtype":"I32","shape":[2],"data_offsets":[0,8]}}    )";
   std::string data(12, '\0');
   const int32_t b[2] = {7, -9};
   const float a = 0.5f;
@@ -155,12 +154,11 @@ TEST(SafeTensors, RefusesHeadersThatAreNotAnObjectOfValidEntries) {
                  "shape must be an array of non-negative integers");
   expect_refused(make_file(R"({"a":{"dtype":"F32","shape":[1],"data_offsets":[4,0]}})", floats({1})),
                  "end before they begin");
-  expect_refused(make_file(R"({"a":{"dtype":"F32","shape":[1],"data_offsets":[0]}})", floats({1})),
-                 "two numbers");
+  expect_refused(make_file(R"({"a":{"dtype":"F32","shape":[1],"data_offsets":[0]}})", floats({1})), "two numbers");
   expect_refused(make_file(R"({"__metadata__":{"step":3}})", ""), "value 'step' is not a string");
-  expect_refused(make_file(R"({"a":{"dtype":"F32","shape":[4611686018427387904, 4],"data_offsets":[0,4]}})",
-                           floats({1})),
-                 "is too large");
+  expect_refused(
+      make_file(R"({"a":{"dtype":"F32","shape":[4611686018427387904, 4],"data_offsets":[0,4]}})", floats({1})),
+      "is too large");
 }
 
 TEST(SafeTensors, RefusesByteRangesThatDoNotMatchTheShape) {
@@ -175,8 +173,7 @@ TEST(SafeTensors, RefusesOverlapsHolesTruncationAndTrailingBytes) {
                  "tensors 'a' and 'b' overlap");
   expect_refused(make_file(R"({"a":{"dtype":"F32","shape":[1],"data_offsets":[4,8]}})", floats({1, 2})),
                  "a hole before 'a'");
-  expect_refused(make_file(R"({"a":{"dtype":"F32","shape":[4],"data_offsets":[0,16]}})", floats({1, 2})),
-                 "truncated");
+  expect_refused(make_file(R"({"a":{"dtype":"F32","shape":[4],"data_offsets":[0,16]}})", floats({1, 2})), "truncated");
   expect_refused(make_file(R"({"a":{"dtype":"F32","shape":[1],"data_offsets":[0,4]}})", floats({1, 2})),
                  "4 bytes after the last tensor");
 }
@@ -213,8 +210,7 @@ TEST(SafeTensors, WritesAtomicallyAndReadsSelectedTensorsFromDisk) {
     read_safetensors(path);
     ADD_FAILURE() << "truncated file accepted";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find(path + ": tensor 'vision_model.w' ends at data byte"),
-              std::string::npos)
+    EXPECT_NE(std::string(e.what()).find(path + ": tensor 'vision_model.w' ends at data byte"), std::string::npos)
         << e.what();
   }
   EXPECT_THROW(read_safetensors(dir + "/absent.safetensors"), Error);

@@ -53,8 +53,8 @@ constexpr double kSame = 1e-5;
 TEST(Denoiser, OutputHasTheShapeOfXt) {
   torch::NoGradGuard no_grad;
   Denoiser m = make_eval_model();
-  const torch::Tensor out = m->forward(randn({3, 17, kD}), steps({0, 500, 999}), randn({3, kText}),
-                                       randn({3, kPast, kD}));
+  const torch::Tensor out =
+      m->forward(randn({3, 17, kD}), steps({0, 500, 999}), randn({3, kText}), randn({3, kPast, kD}));
   EXPECT_EQ(out.sizes(), (std::vector<int64_t>{3, 17, kD}));
   EXPECT_TRUE(torch::isfinite(out).all().item<bool>());
 }
@@ -65,9 +65,11 @@ TEST(Denoiser, PaddingFramesDoNotChangeRealFrames) {
   const torch::Tensor x = randn({1, 10, kD}), t = steps({321}), c = randn({1, kText});
   const torch::Tensor past = randn({1, kPast, kD});
   const torch::Tensor alone = m->forward(x, t, c, past);
-  const torch::Tensor mask = torch::cat({torch::ones({1, 10}), torch::zeros({1, 6})}, 1).to(torch::kBool).to(test_device());
+  const torch::Tensor mask =
+      torch::cat({torch::ones({1, 10}), torch::zeros({1, 6})}, 1).to(torch::kBool).to(test_device());
   const torch::Tensor padded = torch::cat({x, randn({1, 6, kD})}, 1);
-  const torch::Tensor garbage = torch::cat({x, torch::full({1, 6, kD}, std::numeric_limits<float>::quiet_NaN()).to(test_device())}, 1);
+  const torch::Tensor garbage =
+      torch::cat({x, torch::full({1, 6, kD}, std::numeric_limits<float>::quiet_NaN()).to(test_device())}, 1);
   const torch::Tensor out1 = m->forward(padded, t, c, past, {}, mask).slice(1, 0, 10);
   const torch::Tensor out2 = m->forward(garbage, t, c, past, {}, mask).slice(1, 0, 10);
   EXPECT_LT(max_abs(out1 - alone), kSame);
@@ -85,11 +87,10 @@ TEST(Denoiser, BatchMixingRowsWithAndWithoutPastGivesEachRowItsOwnOutput) {
   mask[0].slice(0, 9).fill_(false);  // row 0 has 9 real frames
   const torch::Tensor batch = m->forward(x, t, c, past, has_past, mask);
 
-  const torch::Tensor row0 = m->forward(x.slice(0, 0, 1).slice(1, 0, 9), t.slice(0, 0, 1),
-                                        c.slice(0, 0, 1), past.slice(0, 0, 1));
+  const torch::Tensor row0 =
+      m->forward(x.slice(0, 0, 1).slice(1, 0, 9), t.slice(0, 0, 1), c.slice(0, 0, 1), past.slice(0, 0, 1));
   const torch::Tensor row1 = m->forward(x.slice(0, 1, 2), t.slice(0, 1, 2), c.slice(0, 1, 2));
-  const torch::Tensor row2 = m->forward(x.slice(0, 2, 3), t.slice(0, 2, 3), c.slice(0, 2, 3),
-                                        past.slice(0, 2, 3));
+  const torch::Tensor row2 = m->forward(x.slice(0, 2, 3), t.slice(0, 2, 3), c.slice(0, 2, 3), past.slice(0, 2, 3));
   EXPECT_LT(max_abs(batch.slice(0, 0, 1).slice(1, 0, 9) - row0), kSame);
   EXPECT_LT(max_abs(batch.slice(0, 1, 2) - row1), kSame);
   EXPECT_LT(max_abs(batch.slice(0, 2, 3) - row2), kSame);
@@ -177,8 +178,11 @@ TEST(Denoiser, RejectsInputsThatDoNotFitTheConfig) {
   expect_bad([&] { m->forward(randn({1, 8, kD}), t, randn({1, kText + 1})); }, "wrong text size");
   expect_bad([&] { m->forward(randn({1, 8, kD}), t, c, randn({1, kPast + 1, kD})); }, "wrong past");
   expect_bad([&] { m->forward(randn({1, 8, kD}), steps({1, 2}), c); }, "wrong timesteps");
-  expect_bad([] { Denoiser(DenoiserConfig::from_json({{"latent_dim", 30}, {"num_heads", 4}})); },
-             "heads not dividing latent");
+  expect_bad(
+      [] {
+        Denoiser(DenoiserConfig::from_json({{"latent_dim", 30}, {"num_heads", 4}}));
+      },
+      "heads not dividing latent");
 }
 
 TEST(Denoiser, TinyModelOverfitsOneMapping) {

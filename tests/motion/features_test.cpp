@@ -227,7 +227,8 @@ TEST(Features, SplitOfOneClipKeepsFirstFrameAndRealVelocity) {
   const auto parts = split_features(whole, {45, 45});
   ASSERT_EQ(parts.size(), 2u);
   const auto ref = read_npy(dir + "/amass90_features.npy").as_double();
-  const std::vector<double> first_half(ref.begin(), ref.begin() + 45 * 135), second_half(ref.begin() + 45 * 135, ref.end());
+  const std::vector<double> first_half(ref.begin(), ref.begin() + 45 * 135),
+      second_half(ref.begin() + 45 * 135, ref.end());
   EXPECT_LT(max_abs_diff(parts[0].values, first_half), 1e-12);
   EXPECT_LT(max_abs_diff(parts[1].values, second_half), 1e-12);
   EXPECT_NEAR(parts[1].row(0)[1], 0.0008549426708813, 1e-15);  // README: R_z^T (traj[45] - traj[44])

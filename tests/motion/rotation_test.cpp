@@ -85,8 +85,8 @@ TEST(Rotation, EulerZXYIsProductInChannelOrder) {
   // R = Rz(90) Rx(90): X -> Y, Y -> Z, Z -> X (worked out by hand).
   expect_mat_near(euler_to_matrix("ZXY", {90, 90, 0}), {0, 0, 1, 1, 0, 0, 0, 1, 0}, 1e-15);
   // Rz(30) Rx(45) Ry(60), written out: the first row is [cz cy - sz sx sy, -sz cx, cz sy + sz sx cy].
-  const double cz = std::cos(M_PI / 6), sz = std::sin(M_PI / 6), sx = std::sin(M_PI / 4),
-               cx = std::cos(M_PI / 4), sy = std::sin(M_PI / 3), cy = std::cos(M_PI / 3);
+  const double cz = std::cos(M_PI / 6), sz = std::sin(M_PI / 6), sx = std::sin(M_PI / 4), cx = std::cos(M_PI / 4),
+               sy = std::sin(M_PI / 3), cy = std::cos(M_PI / 3);
   const Mat3 r = euler_to_matrix("ZXY", {30, 45, 60});
   EXPECT_NEAR(r[0], cz * cy - sz * sx * sy, 1e-15);
   EXPECT_NEAR(r[1], -sz * cx, 1e-15);

@@ -14,10 +14,10 @@ namespace pcmdm {
 namespace {
 
 const std::vector<std::string> kSmplNames = {
-    "pelvis",      "left_hip",      "right_hip",      "spine1",     "left_knee",   "right_knee",
-    "spine2",      "left_ankle",    "right_ankle",    "spine3",     "left_foot",   "right_foot",
-    "neck",        "left_collar",   "right_collar",   "head",       "left_shoulder", "right_shoulder",
-    "left_elbow",  "right_elbow",   "left_wrist",     "right_wrist"};
+    "pelvis",     "left_hip",    "right_hip",    "spine1",     "left_knee",     "right_knee",
+    "spine2",     "left_ankle",  "right_ankle",  "spine3",     "left_foot",     "right_foot",
+    "neck",       "left_collar", "right_collar", "head",       "left_shoulder", "right_shoulder",
+    "left_elbow", "right_elbow", "left_wrist",   "right_wrist"};
 
 std::vector<Vec3> rest_positions(const Skeleton& s) {
   Motion m;
@@ -48,7 +48,8 @@ TEST(Skeleton, SmplRestBoneLengthsAreTheHumanMl3dMedians) {
     for (int t = 0; t < frames; ++t) {
       const double* c = &v[3 * (size_t(t) * 22 + j)];
       const double* p = &v[3 * (size_t(t) * 22 + s.parents[j])];
-      len.push_back(std::sqrt((c[0] - p[0]) * (c[0] - p[0]) + (c[1] - p[1]) * (c[1] - p[1]) + (c[2] - p[2]) * (c[2] - p[2])));
+      len.push_back(
+          std::sqrt((c[0] - p[0]) * (c[0] - p[0]) + (c[1] - p[1]) * (c[1] - p[1]) + (c[2] - p[2]) * (c[2] - p[2])));
     }
     std::nth_element(len.begin(), len.begin() + frames / 2, len.end());
     median[j] = len[frames / 2];

@@ -57,10 +57,10 @@ MOTION
 }
 
 TEST(BvhRender, UnitIsTheOneThatMakesTheFigureAboutOnePointSevenMetres) {
-  EXPECT_DOUBLE_EQ(guess_metres_per_unit(170), 0.01);    // centimetres (Bandai)
-  EXPECT_DOUBLE_EQ(guess_metres_per_unit(1.75), 1.0);    // metres
-  EXPECT_DOUBLE_EQ(guess_metres_per_unit(1650), 0.001);  // millimetres
-  EXPECT_DOUBLE_EQ(guess_metres_per_unit(67), 0.0254);   // inches
+  EXPECT_DOUBLE_EQ(guess_metres_per_unit(170), 0.01);          // centimetres (Bandai)
+  EXPECT_DOUBLE_EQ(guess_metres_per_unit(1.75), 1.0);          // metres
+  EXPECT_DOUBLE_EQ(guess_metres_per_unit(1650), 0.001);        // millimetres
+  EXPECT_DOUBLE_EQ(guess_metres_per_unit(67), 0.0254);         // inches
   EXPECT_DOUBLE_EQ(guess_metres_per_unit(30), 0.0254 / 0.45);  // CMU's scaled units
 }
 
@@ -74,10 +74,10 @@ TEST(BvhRender, CmuLayoutFileGivesItsOwnBonesFrameRateAndMetres) {
   EXPECT_EQ(in.parents, (std::vector<int>{-1, 0, 1, 0, 3}));
   ASSERT_EQ(in.segments.size(), 1u);
   EXPECT_EQ(in.segments[0].text, "walk");
-  const double m = 0.0254 / 0.45;  // height 17 + 13 = 30 units at rest (feet at 0, head at 30)
-  EXPECT_NEAR(in.joint(0, 0)[1], 17 * m, 1e-5);      // hips
-  EXPECT_NEAR(in.joint(0, 4)[1], 30 * m, 1e-5);      // head
-  EXPECT_NEAR(in.joint(239, 0)[2], 239 * m, 1e-4);   // the root's travel, in metres
+  const double m = 0.0254 / 0.45;                   // height 17 + 13 = 30 units at rest (feet at 0, head at 30)
+  EXPECT_NEAR(in.joint(0, 0)[1], 17 * m, 1e-5);     // hips
+  EXPECT_NEAR(in.joint(0, 4)[1], 30 * m, 1e-5);     // head
+  EXPECT_NEAR(in.joint(239, 0)[2], 239 * m, 1e-4);  // the root's travel, in metres
   EXPECT_EQ(default_output_dir(dir + "/walk.bvh"), ".");
   EXPECT_EQ(default_output_name(dir + "/walk.bvh"), "walk");
 
@@ -93,8 +93,8 @@ TEST(BvhRender, CmuLayoutFileGivesItsOwnBonesFrameRateAndMetres) {
 TEST(BvhRender, RealBandaiClipIsDrawnWithTheBandaiSkeleton) {
   PCMDM_REQUIRE_SHARED(path, "data/bandai/ds2/data/dataset-2_walk_normal_001.bvh");
   const RenderInput in = load_render_input(path);
-  EXPECT_EQ(in.n_joints, 21);                 // joint_Root folded into Hips
-  EXPECT_EQ(in.parents, bandai_parents());    // so the left/right shading of the known skeleton applies
+  EXPECT_EQ(in.n_joints, 21);               // joint_Root folded into Hips
+  EXPECT_EQ(in.parents, bandai_parents());  // so the left/right shading of the known skeleton applies
   EXPECT_DOUBLE_EQ(in.fps, 30);
   EXPECT_NE(in.caption.find("1 unit = 0.01 m"), std::string::npos) << in.caption;
   double lo = 1e9, hi = -1e9;

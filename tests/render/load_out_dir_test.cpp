@@ -49,7 +49,8 @@ TEST(LoadOutDir, MissingFilesWrongShapesAndNansAreClearErrors) {
   std::vector<float> v(2 * 22 * 3, 0.f);
   v[22 * 3 + 5] = std::nanf("");
   write_npy(dir + "/nan.npy", NpyArray::from_float(v, {2, 22, 3}));
-  EXPECT_EQ(error_of(dir + "/nan.npy"), dir + "/nan.npy: joint position is not finite (NaN or inf) at frame 1, joint 1");
+  EXPECT_EQ(error_of(dir + "/nan.npy"),
+            dir + "/nan.npy: joint position is not finite (NaN or inf) at frame 1, joint 1");
 }
 
 }  // namespace

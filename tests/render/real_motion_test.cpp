@@ -69,9 +69,9 @@ TEST(RealMotion, BandaiWalkRunBowStreamRendersEverySegment) {
   const char* keep = std::getenv("PCMDM_RENDER_EXAMPLE_DIR");
   const std::string dir = keep && *keep ? keep : pcmdm::testing::make_temp_dir("render-bandai");
   make_directories(dir);
-  const std::vector<std::pair<std::string, std::string>> clips = {
-      {"dataset-1_walk_normal_001", "walk forward"}, {"dataset-1_run_active_001", "run, active"},
-      {"dataset-1_bow_active_001", "bow, active"}};
+  const std::vector<std::pair<std::string, std::string>> clips = {{"dataset-1_walk_normal_001", "walk forward"},
+                                                                  {"dataset-1_run_active_001", "run, active"},
+                                                                  {"dataset-1_bow_active_001", "bow, active"}};
   std::vector<float> joints;
   nlohmann::json segs = nlohmann::json::array();
   int frames = 0, n_joints = 0;

@@ -56,8 +56,7 @@ TEST(RenderInput, SegmentsJsonGivesFpsParentsSegmentsAndCaption) {
 TEST(RenderInput, SegmentPastTheEndAndBadParentsAreRejected) {
   RenderInput in = render_input_from_array({10, 3, 3}, std::vector<float>(90, 0.f), "j.npy");
   in.segments = {{"walk", 4, 7}};
-  EXPECT_EQ(error_of([&] { in.validate("out"); }),
-            "out: segment 0 (frames 4..11) is outside the motion's 10 frames");
+  EXPECT_EQ(error_of([&] { in.validate("out"); }), "out: segment 0 (frames 4..11) is outside the motion's 10 frames");
   in.segments.clear();
   in.parents = {-1, 0};
   EXPECT_NE(error_of([&] { in.validate("out"); }).find("parents lists 2 joints, motion has 3"), std::string::npos);
@@ -66,15 +65,15 @@ TEST(RenderInput, SegmentPastTheEndAndBadParentsAreRejected) {
 }
 
 TEST(KnownSkeletons, ParentsByJointCount) {
-  EXPECT_EQ(known_parents(22), (std::vector<int>{-1, 0, 0, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 9, 9, 12, 13, 14, 16,
-                                                 17, 18, 19}));
-  EXPECT_EQ(known_parents(21), (std::vector<int>{-1, 0, 1, 2, 3, 2, 5, 6, 7, 2, 9, 10, 11, 0, 13, 14, 15, 0,
-                                                 17, 18, 19}));
+  EXPECT_EQ(known_parents(22),
+            (std::vector<int>{-1, 0, 0, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 9, 9, 12, 13, 14, 16, 17, 18, 19}));
+  EXPECT_EQ(known_parents(21),
+            (std::vector<int>{-1, 0, 1, 2, 3, 2, 5, 6, 7, 2, 9, 10, 11, 0, 13, 14, 15, 0, 17, 18, 19}));
   EXPECT_TRUE(known_parents(31).empty());
   SkeletonStyle s = skeleton_style(22, {});
   EXPECT_EQ(s.head, 15);
-  EXPECT_EQ(s.sides[20], Side::Left);   // left wrist
-  EXPECT_EQ(s.sides[21], Side::Right);  // right wrist
+  EXPECT_EQ(s.sides[20], Side::Left);                      // left wrist
+  EXPECT_EQ(s.sides[21], Side::Right);                     // right wrist
   EXPECT_EQ(skeleton_style(21, {}).sides[8], Side::Left);  // Hand_L
 }
 

@@ -34,7 +34,8 @@ class FilterPredictor : public X0Predictor {
     torch::Tensor x = in.x_t / std::sqrt(d_.schedule().alphas_cumprod[size_t(step)]);
     if (width_ > 1) {
       const torch::Tensor padded = torch::cat({x.narrow(1, 0, 1).expand({-1, width_ / 2, -1}), x,
-                                               x.narrow(1, x.size(1) - 1, 1).expand({-1, width_ / 2, -1})}, 1);
+                                               x.narrow(1, x.size(1) - 1, 1).expand({-1, width_ / 2, -1})},
+                                              1);
       x = padded.unfold(1, width_, 1).mean(-1);
     }
     return x;

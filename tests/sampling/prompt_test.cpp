@@ -25,7 +25,8 @@ TEST(Prompt, ArgumentsAndJsonGiveTextAndSeconds) {
   const Prompt p = parse_prompt_argument("walk: forward:2.5");
   EXPECT_EQ(p.text, "walk: forward");
   EXPECT_DOUBLE_EQ(p.seconds, 2.5);
-  const auto stream = parse_prompts_json(R"([{"text": "walk", "seconds": 3}, {"text": "bow", "seconds": 1}])", "s.json");
+  const auto stream =
+      parse_prompts_json(R"([{"text": "walk", "seconds": 3}, {"text": "bow", "seconds": 1}])", "s.json");
   ASSERT_EQ(stream.size(), 2u);
   EXPECT_EQ(stream[1].text, "bow");
 }
@@ -37,23 +38,24 @@ TEST(Prompt, SecondsAndTextLengthAreBounded) {
   EXPECT_NE(bad_input_message([] { parse_prompt_argument("walk:1e999"); }).find("not a number"), std::string::npos);
   EXPECT_NE(bad_input_message([] { parse_prompt_argument(std::string(501, 'a') + ":2"); }).find("500"),
             std::string::npos);
-  EXPECT_NE(bad_input_message([] { parse_prompts_json(R"([{"text": "walk", "seconds": 4000}])", "s.json"); })
-                .find("s.json: prompt 1"),
+  EXPECT_NE(bad_input_message([] {
+              parse_prompts_json(R"([{"text": "walk", "seconds": 4000}])", "s.json");
+            }).find("s.json: prompt 1"),
             std::string::npos);
-  EXPECT_NE(bad_input_message([] { parse_prompts_json("[" + std::string(10000, '[') , "deep.json"); })
-                .find("deep.json"),
+  EXPECT_NE(bad_input_message([] { parse_prompts_json("[" + std::string(10000, '['), "deep.json"); }).find("deep.json"),
             std::string::npos);
 }
 
 // Fuzz finding (fuzz_prompt_json): a number too large for a double ("66e666666") made
 // nlohmann::json throw out_of_range, not parse_error; it escaped as an internal error (exit 1).
 TEST(Prompt, NumberTooLargeForADoubleIsBadInput) {
-  EXPECT_NE(bad_input_message([] { parse_prompts_json("       66e666666 \"wa[{v\"e     ", "p.json"); })
-                .find("p.json: not valid JSON"),
+  EXPECT_NE(bad_input_message([] {
+              parse_prompts_json("       66e666666 \"wa[{v\"e     ", "p.json");
+            }).find("p.json: not valid JSON"),
             std::string::npos);
-  EXPECT_NE(bad_input_message([] { parse_prompts_json(R"([{"text": "walk", "seconds": 1e999}])", "p.json"); })
-                .find("p.json"),
-            std::string::npos);
+  EXPECT_NE(
+      bad_input_message([] { parse_prompts_json(R"([{"text": "walk", "seconds": 1e999}])", "p.json"); }).find("p.json"),
+      std::string::npos);
 }
 
 }  // namespace

@@ -181,7 +181,8 @@ TEST(SamplerRegistry, EveryEntryBuildsTheSamplerItNames) {
     EXPECT_EQ(e.make(SamplerOptions{})->name(), e.info.name);
     if (!e.info.streams) EXPECT_FALSE(e.info.why_not_streams.empty()) << e.info.name;
   }
-  EXPECT_EQ(names_of(sampler_catalogue(), true), (std::vector<std::string>{"independent", "autoregressive", "inpainting"}));
+  EXPECT_EQ(names_of(sampler_catalogue(), true),
+            (std::vector<std::string>{"independent", "autoregressive", "inpainting"}));
   EXPECT_EQ(joined_names(sampler_catalogue(), "|"), "independent|autoregressive|inpainting|compositional");
 }
 

@@ -16,7 +16,9 @@ namespace {
 
 using nlohmann::json;
 
-json two_prompts() { return json::array({{{"text", "walk forward"}, {"seconds", 1.0}}, {{"text", "turn left"}, {"seconds", 0.8}}}); }
+json two_prompts() {
+  return json::array({{{"text", "walk forward"}, {"seconds", 1.0}}, {{"text", "turn left"}, {"seconds", 0.8}}});
+}
 
 double joint(const json& doc, int frame, int j, int axis) { return doc["joints"][frame][j][axis].get<double>(); }
 
@@ -74,7 +76,8 @@ TEST(ServeGenerate, JointsKeepTheSkeletonsBoneLengths) {
 
 TEST(ServeGenerate, EqualsGenerateStreamForTheSameSeed) {
   LiveServer s;
-  Reply r = s.post("/api/generate", json{{"prompts", two_prompts()}, {"sampler", "autoregressive"}, {"seed", 11}, {"steps", 4}});
+  Reply r = s.post("/api/generate",
+                   json{{"prompts", two_prompts()}, {"sampler", "autoregressive"}, {"seed", 11}, {"steps", 4}});
   ASSERT_EQ(r.status, 200) << r.text;
   GenerationOptions o;
   o.sampler = "autoregressive";

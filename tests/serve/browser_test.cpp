@@ -44,8 +44,9 @@ TEST(BrowserViewer, AddsTwoPromptsPlaysAndDownloadsTheBvh) {
 
   LiveServer server(test_limits(), (source / "web/dist").string());
   const fs::path out = fs::path(PCMDM_BINARY_DIR) / "browser";
-  const std::string command = "CHROMIUM='" + chromium + "' node '" + (source / "tests/browser/viewer_test.mjs").string() +
-                              "' " + server.url() + " '" + out.string() + "'";
+  const std::string command = "CHROMIUM='" + chromium + "' node '" +
+                              (source / "tests/browser/viewer_test.mjs").string() + "' " + server.url() + " '" +
+                              out.string() + "'";
   const std::string output = run_and_capture(command, &rc);
   EXPECT_EQ(rc, 0) << output;
   EXPECT_TRUE(fs::exists(out / "viewer.png")) << output;

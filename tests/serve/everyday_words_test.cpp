@@ -27,7 +27,8 @@ TEST_F(ServeWordsTest, GenerateReturnsHowEverydayWordsWereRead) {
   const Reply r = s.post("/api/generate", json{{"prompts", prompts("stroll forward")}});
   ASSERT_EQ(r.status, 200) << r.text;
   ASSERT_TRUE(r.json.contains("notices")) << r.text.substr(0, 300);
-  EXPECT_EQ(r.json["notices"][0].get<std::string>().rfind("prompt 1: 'stroll' read as 'walk'", 0), 0u) << r.json["notices"];
+  EXPECT_EQ(r.json["notices"][0].get<std::string>().rfind("prompt 1: 'stroll' read as 'walk'", 0), 0u)
+      << r.json["notices"];
   EXPECT_EQ(r.json["segments"][0]["text"], "stroll forward");  // the user's words, as typed
 }
 

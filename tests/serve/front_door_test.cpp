@@ -127,8 +127,10 @@ std::string get(const std::string& path, bool close = true) {
 }
 
 std::string post(const std::string& path, const std::string& body) {
-  return "POST " + path + " HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: close\r\nContent-Type: application/json\r\n"
-         "Content-Length: " + std::to_string(body.size()) + "\r\n\r\n" + body;
+  return "POST " + path +
+         " HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: close\r\nContent-Type: application/json\r\n"
+         "Content-Length: " +
+         std::to_string(body.size()) + "\r\n\r\n" + body;
 }
 
 std::string exchange(int port, const std::string& request) {
@@ -157,7 +159,7 @@ TEST(ServeFrontDoor, StalledConnectionsHoldNoWorker) {
   for (int i = 0; i < 40; ++i) {
     stalled.push_back(std::make_unique<Raw>(s.port()));
     ASSERT_TRUE(stalled.back()->connected());
-    if (i % 3 == 0) stalled.back()->send("POST /api/generate HTTP/1.1\r\nHost: x\r\nContent-Le");  // headers cut
+    if (i % 3 == 0) stalled.back()->send("POST /api/generate HTTP/1.1\r\nHost: x\r\nContent-Le");        // headers cut
     if (i % 3 == 1) stalled.back()->send(post("/api/generate", std::string(1000, ' ')).substr(0, 150));  // body owed
     // i % 3 == 2: connected, nothing sent
   }
@@ -223,7 +225,7 @@ TEST(ServeFrontDoor, JunkIsAnswered400AndTheConnectionClosed) {
   std::mt19937 rng(7);
   std::string junk(3000, '\0');
   for (char& c : junk) c = char(rng());
-  junk[0] = '\x01';  // whatever follows, it cannot start a request line
+  junk[0] = '\x01';                                             // whatever follows, it cannot start a request line
   const std::string r = exchange(s.port(), junk + "\r\n\r\n");  // read_to_end: the server closed
   EXPECT_EQ(status_of(r), 400) << r;
   EXPECT_NE(body_of(r).find("not an HTTP request"), std::string::npos) << r;
@@ -255,8 +257,10 @@ TEST(ServeFrontDoor, KeepAlivePipeliningAndExpectContinueWork) {
 
   Raw e(s.port());
   const std::string body = R"({"seed": 3})";
-  ASSERT_TRUE(e.send("POST /api/sessions HTTP/1.1\r\nHost: x\r\nConnection: close\r\nExpect: 100-continue\r\n"
-                     "Content-Length: " + std::to_string(body.size()) + "\r\n\r\n"));
+  ASSERT_TRUE(
+      e.send("POST /api/sessions HTTP/1.1\r\nHost: x\r\nConnection: close\r\nExpect: 100-continue\r\n"
+             "Content-Length: " +
+             std::to_string(body.size()) + "\r\n\r\n"));
   EXPECT_EQ(e.wait_for("\r\n\r\n"), "HTTP/1.1 100 Continue\r\n\r\n");
   ASSERT_TRUE(e.send(body));
   const std::string created = e.read_to_end();

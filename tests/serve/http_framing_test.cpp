@@ -33,8 +33,8 @@ TEST(HttpFraming, CompleteRequestsAreFramedToTheByte) {
 }
 
 TEST(HttpFraming, PartialRequestsNeedMore) {
-  for (const std::string partial : {"G", "GET", "GET ", "GET /api", "GET /api HTTP/1", "GET /api HTTP/1.1\r\n",
-                                    "GET /api HTTP/1.1\r\nHost: x\r\n"})
+  for (const std::string partial :
+       {"G", "GET", "GET ", "GET /api", "GET /api HTTP/1", "GET /api HTTP/1.1\r\n", "GET /api HTTP/1.1\r\nHost: x\r\n"})
     EXPECT_EQ(frame(partial).state, State::NeedMore) << partial;
 }
 

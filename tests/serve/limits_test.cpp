@@ -59,9 +59,9 @@ TEST_F(ServeLimitsTest, WrongTypesAndValuesNameTheField) {
                "unknown value \"magic\"");
   expect_error(s.post("/api/generate", json{{"prompts", one_prompt()}, {"format", "fbx"}}), 400, "field \"format\"");
   expect_error(s.post("/api/generate", json{{"prompts", one_prompt()}, {"stepz", 5}}), 400, "unknown field \"stepz\"");
-  expect_error(s.post("/api/generate", json{{"prompts", one_prompt()}, {"sampler", "compositional"},
-                                            {"transition_frames", 3}}),
-               400, "even");
+  expect_error(
+      s.post("/api/generate", json{{"prompts", one_prompt()}, {"sampler", "compositional"}, {"transition_frames", 3}}),
+      400, "even");
   expect_error(s.post("/api/sessions", json{{"sampler", "compositional"}}), 400, "POST /api/generate");
   expect_error(s.post("/api/sessions", json{{"sampler", "autoregressive"}, {"inpaint_frames", 2}}), 400,
                "only the inpainting sampler");

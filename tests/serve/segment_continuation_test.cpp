@@ -4,9 +4,9 @@
 #include <gtest/gtest.h>
 
 #include "diffusion/gaussian_diffusion.h"
-#include "sampling/autoregressive_sampler.h"
 #include "sampling/guided_denoiser.h"
 #include "sampling/inpainting_sampler.h"
+#include "sampling/sampler_registry.h"
 #include "tiny_model.h"
 #include "util/error.h"
 
@@ -70,9 +70,9 @@ TEST(SegmentContinuation, WithoutInpaintingItIsTheAutoregressiveSampler) {
   NoiseSource noise(3, torch::kCPU);
   auto first = continue_canvas(n.denoiser, n.reverse, {}, n.walk, 18, options, noise);
   auto second = continue_canvas(n.denoiser, n.reverse, first.canvas, n.turn, 16, options, noise);
-  AutoregressiveSampler sampler{SamplerOptions{}};
+  const auto sampler = make_sampler("autoregressive", SamplerOptions{});
   NoiseSource same_noise(3, torch::kCPU);
-  auto whole = sampler.sample(n.denoiser, n.reverse, {{n.walk, 18}, {n.turn, 16}}, same_noise);
+  auto whole = sampler->sample(n.denoiser, n.reverse, {{n.walk, 18}, {n.turn, 16}}, same_noise);
   EXPECT_TRUE(torch::equal(second.canvas, whole));
 }
 

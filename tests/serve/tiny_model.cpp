@@ -39,8 +39,8 @@ MotionModel tiny_model(int past_frames) {
   m.std[1] = m.std[2] = 0.02f;
   for (int j = 0; j < J; ++j) {
     float* r = &m.mean[3 + 6 * j];
-    r[0] = 1, r[4] = 1;                     // identity rows (1 0 0) (0 1 0)
-    if (j == 0) r[4] = 0, r[5] = -1;        // Rx(+90): rows (1 0 0) (0 0 -1)
+    r[0] = 1, r[4] = 1;               // identity rows (1 0 0) (0 1 0)
+    if (j == 0) r[4] = 0, r[5] = -1;  // Rx(+90): rows (1 0 0) (0 0 -1)
   }
   m.fps = 30;
   m.min_frames = 15;

@@ -113,7 +113,8 @@ TEST_F(ClipTower, OutputMatchesAnIndependentReimplementation) {
       return torch::matmul(in, w(p + name + ".weight").t()) + w(p + name + ".bias");
     };
     torch::Tensor h = layer_norm(x, w(p + "layer_norm1.weight"), w(p + "layer_norm1.bias"));
-    torch::Tensor q = linear(h, "self_attn.q_proj"), k = linear(h, "self_attn.k_proj"), v = linear(h, "self_attn.v_proj");
+    torch::Tensor q = linear(h, "self_attn.q_proj"), k = linear(h, "self_attn.k_proj"),
+                  v = linear(h, "self_attn.v_proj");
     std::vector<torch::Tensor> heads;
     for (int64_t head = 0; head < kHeads; ++head) {
       torch::Tensor qh = q.slice(1, head * d, (head + 1) * d), kh = k.slice(1, head * d, (head + 1) * d);
@@ -174,8 +175,9 @@ TEST_F(ClipTower, MissingOrMisShapedTensorsAreNamed) {
     load_clip_text_model(path, 4);
     ADD_FAILURE() << "mis-shaped tensor accepted";
   } catch (const Error& e) {
-    EXPECT_EQ(std::string(e.what()), path + ": tensor 'text_model.encoder.layers.1.self_attn.k_proj.weight' "
-                                            "has shape [64, 65], the model expects [64, 64]");
+    EXPECT_EQ(std::string(e.what()), path +
+                                         ": tensor 'text_model.encoder.layers.1.self_attn.k_proj.weight' "
+                                         "has shape [64, 65], the model expects [64, 64]");
   }
   f = weights_;
   f.tensors.erase("text_projection.weight");

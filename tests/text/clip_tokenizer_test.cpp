@@ -85,16 +85,16 @@ TEST(ClipTokenizer, CleaningUnescapesHtmlCollapsesWhitespaceAndLowerCases) {
 TEST(ClipTokenizer, PreTokenizationFollowsClipsPattern) {
   EXPECT_EQ(ClipTokenizer::pre_tokenize("it's a cat!! 90 you'll"),
             (Strings{"it", "'s", "a", "cat", "!!", "9", "0", "you", "'ll"}));
-  EXPECT_EQ(ClipTokenizer::pre_tokenize("x<|endoftext|>y ?!'x"),
-            (Strings{"x", "<|endoftext|>", "y", "?!'", "x"}));
+  EXPECT_EQ(ClipTokenizer::pre_tokenize("x<|endoftext|>y ?!'x"), (Strings{"x", "<|endoftext|>", "y", "?!'", "x"}));
   EXPECT_EQ(ClipTokenizer::pre_tokenize("caf\xc3\xa9"), (Strings{"caf\xc3\xa9"}));
 }
 
 // A hand-made Hugging Face pair: merges "c a" (rank 0) then "ca t</w>" (rank 1).
 TEST(ClipTokenizer, HuggingFaceVocabAndMergesPairIsUsed) {
   const std::string dir = testing::make_temp_dir("clip-hf");
-  write_file_atomic(dir + "/vocab.json",
-                    R"({"c":0,"a":1,"t":2,"t</w>":3,"a</w>":4,"ca":5,"cat</w>":6,"<|startoftext|>":7,"<|endoftext|>":8})");
+  write_file_atomic(
+      dir + "/vocab.json",
+      R"({"c":0,"a":1,"t":2,"t</w>":3,"a</w>":4,"ca":5,"cat</w>":6,"<|startoftext|>":7,"<|endoftext|>":8})");
   write_file_atomic(dir + "/merges.txt", "#version: 0.2\nc a\nca t</w>\n");
   const ClipTokenizer tok = ClipTokenizer::load(dir);
   EXPECT_EQ(tok.encode("cat a"), (Ids{6, 4}));

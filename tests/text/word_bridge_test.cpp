@@ -30,8 +30,8 @@ ShippedWords shipped() {
   return s;
 }
 
-#define REQUIRE_SHIPPED_WORDS(s)                                                               \
-  const ShippedWords s = shipped();                                                            \
+#define REQUIRE_SHIPPED_WORDS(s)    \
+  const ShippedWords s = shipped(); \
   if (s.vocabulary.empty()) GTEST_SKIP() << "needs models/default and WordNet (apt-get install wordnet-base)"
 
 struct Case {
@@ -79,8 +79,8 @@ TEST(WordBridge, EverydayPromptsGetTheReadingAPersonMeans) {
 TEST(WordBridge, PromptsNamingNothingTheModelCanDoAreRefusedWithTheShortList) {
   REQUIRE_SHIPPED_WORDS(s);
   const WordBridge bridge(s.vocabulary, s.wordnet);
-  for (const char* prompt : {"jump", "sit down", "a person walks forward then sits down", "happy", "xyzzy",
-                             "the", "leap over"}) {
+  for (const char* prompt :
+       {"jump", "sit down", "a person walks forward then sits down", "happy", "xyzzy", "the", "leap over"}) {
     SCOPED_TRACE(prompt);
     try {
       bridge.read(prompt);
@@ -100,7 +100,9 @@ TEST(WordBridge, SortsTheVocabularyIntoActionsAndStyles) {
   REQUIRE_SHIPPED_WORDS(s);
   const WordBridge bridge(s.vocabulary, s.wordnet);
   const ModelWords& w = bridge.model_words();
-  auto has = [](const std::vector<std::string>& v, const char* x) { return std::find(v.begin(), v.end(), x) != v.end(); };
+  auto has = [](const std::vector<std::string>& v, const char* x) {
+    return std::find(v.begin(), v.end(), x) != v.end();
+  };
   for (const char* a : {"walk", "run", "dash", "wave", "kick", "punch", "bow", "dance", "raise", "turn", "slash"})
     EXPECT_TRUE(has(w.actions, a)) << a;
   for (const char* a : {"hand", "tire", "exhaust", "show", "walks", "left"}) EXPECT_FALSE(has(w.actions, a)) << a;

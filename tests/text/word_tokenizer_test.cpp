@@ -51,7 +51,8 @@ TEST(WordTokenizer, UnknownWordsAreNamedWithTheKnownOnes) {
 
 TEST(WordTokenizer, KnownWordListIsTrimmedInErrors) {
   Words texts;
-  for (int i = 0; i < 40; ++i) texts.push_back("w" + std::string(1, char('a' + i % 26)) + std::string(1, char('a' + i / 26)));
+  for (int i = 0; i < 40; ++i)
+    texts.push_back("w" + std::string(1, char('a' + i % 26)) + std::string(1, char('a' + i / 26)));
   const WordTokenizer tok = WordTokenizer::build(texts);
   const std::string msg = error_of([&] { tok.encode("jump"); });
   EXPECT_NE(msg.find("known words (40): "), std::string::npos) << msg;
@@ -91,13 +92,21 @@ TEST(WordTokenizer, SavesAndLoadsAsJson) {
 
 TEST(WordTokenizer, RefusesMalformedVocabularies) {
   using nlohmann::json;
-  EXPECT_NE(error_of([] { WordTokenizer::from_json(json{{"max_words", 4}}, "v.json"); }).find("v.json: "),
+  EXPECT_NE(error_of([] {
+              WordTokenizer::from_json(json{{"max_words", 4}}, "v.json");
+            }).find("v.json: "),
             std::string::npos);
-  EXPECT_EQ(error_of([] { WordTokenizer::from_json(json{{"max_words", 4}, {"words", {"walk", "walk"}}}, "v.json"); }),
+  EXPECT_EQ(error_of([] {
+              WordTokenizer::from_json(json{{"max_words", 4}, {"words", {"walk", "walk"}}}, "v.json");
+            }),
             "v.json: vocabulary: word 'walk' appears twice");
-  EXPECT_EQ(error_of([] { WordTokenizer::from_json(json{{"max_words", 4}, {"words", {"Walk"}}}, "v.json"); }),
+  EXPECT_EQ(error_of([] {
+              WordTokenizer::from_json(json{{"max_words", 4}, {"words", {"Walk"}}}, "v.json");
+            }),
             "v.json: vocabulary: entry 'Walk' is not one lower-case word");
-  EXPECT_EQ(error_of([] { WordTokenizer::from_json(json{{"max_words", 0}, {"words", {"walk"}}}, "v.json"); }),
+  EXPECT_EQ(error_of([] {
+              WordTokenizer::from_json(json{{"max_words", 0}, {"words", {"walk"}}}, "v.json");
+            }),
             "v.json: vocabulary: max_words must be at least 1, got 0");
 }
 

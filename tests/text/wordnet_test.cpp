@@ -20,8 +20,10 @@ std::string verb_data(int64_t& walk_offset, int64_t& stroll_offset) {
   const std::string walk = std::to_string(walk_offset) + " 38 v 01 walk 0 000 | use one's feet to advance  \n";
   stroll_offset = walk_offset + int64_t(walk.size());
   char stroll[200];
-  std::snprintf(stroll, sizeof stroll, "%08lld 38 v 02 stroll 0 Saunter 0 002 @ %08lld v 0000 + 00000042 n 0101 01 + 22 00 | walk leisurely  \n",
-                (long long)stroll_offset, (long long)walk_offset);
+  std::snprintf(
+      stroll, sizeof stroll,
+      "%08lld 38 v 02 stroll 0 Saunter 0 002 @ %08lld v 0000 + 00000042 n 0101 01 + 22 00 | walk leisurely  \n",
+      (long long)stroll_offset, (long long)walk_offset);
   return header + walk + stroll;
 }
 

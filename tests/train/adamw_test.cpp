@@ -9,9 +9,7 @@ namespace {
 
 torch::Tensor param(std::vector<float> v) { return torch::tensor(v, torch::kFloat64).requires_grad_(true); }
 
-void set_grad(torch::Tensor& p, std::vector<float> g) {
-  p.mutable_grad() = torch::tensor(g, torch::kFloat64);
-}
+void set_grad(torch::Tensor& p, std::vector<float> g) { p.mutable_grad() = torch::tensor(g, torch::kFloat64); }
 
 TEST(AdamW, FirstStepMovesEachWeightByLrTimesSignOfGradient) {
   // k = 1: m_hat = g, v_hat = g^2, so the step is lr * g / (|g| + eps).

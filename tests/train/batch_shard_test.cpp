@@ -90,8 +90,7 @@ TEST(BatchShard, MeanOverRanksIsTheWholeBatchLossAndGradient) {
   std::vector<torch::Tensor> mean_grad;
   for (int rank = 0; rank < 2; ++rank) {
     const StepShard s = shard_step(set, plan, global, rank, 2);
-    const ObjectiveTerms terms =
-        pair_objective(*denoiser, *text, diffusion, s.batch, s.draws, HistorySource::Model);
+    const ObjectiveTerms terms = pair_objective(*denoiser, *text, diffusion, s.batch, s.draws, HistorySource::Model);
     const torch::Tensor loss = terms.first + terms.second * s.second_weight;
     mean_loss += loss.item<double>() / 2;
     const std::vector<torch::Tensor> g = gradients(loss);

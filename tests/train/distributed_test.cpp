@@ -88,7 +88,7 @@ TEST(Distributed, GradientsAreAveragedAndMissingOnesStayMissing) {
   with_two_ranks([](DataParallelGroup& g) {
     const float r = float(g.rank());
     torch::Tensor a = torch::zeros({3}, torch::requires_grad());
-    torch::Tensor unused = torch::zeros({2}, torch::requires_grad());  // no gradient anywhere
+    torch::Tensor unused = torch::zeros({2}, torch::requires_grad());   // no gradient anywhere
     torch::Tensor half = torch::zeros({2, 2}, torch::requires_grad());  // a gradient on rank 1 only
     a.mutable_grad() = torch::tensor({1.f, 2.f, 3.f}) * (r + 1);
     if (g.rank() == 1) half.mutable_grad() = torch::full({2, 2}, 4.f);
@@ -119,7 +119,8 @@ TEST(Distributed, AMissingRankIsAClearErrorNotAHang) {
     DataParallelGroup::connect(o, torch::kCPU);
     FAIL() << "joined a group of 2 alone";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("rendezvous: only 1 of 2 ranks joined within 1 s"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("rendezvous: only 1 of 2 ranks joined within 1 s"), std::string::npos)
+        << e.what();
   }
 }
 

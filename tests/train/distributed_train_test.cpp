@@ -45,14 +45,13 @@ struct Fixture {
   }
   ~Fixture() { fs::remove_all(dir); }
   std::vector<std::string> train(const std::string& out, int64_t steps) const {
-    return {"train", "--data", data, "--config", config, "--out", out, "--steps", std::to_string(steps),
-            "--batch", "4", "--quiet"};
+    return {"train",   "--data", data,     "--config", config, "--out", out, "--steps", std::to_string(steps),
+            "--batch", "4",      "--quiet"};
   }
 };
 
 // Starts the binary with `args` and extra environment entries, stdout and stderr into `log`.
-pid_t spawn(const std::vector<std::string>& args, const std::vector<std::string>& env_extra,
-            const std::string& log) {
+pid_t spawn(const std::vector<std::string>& args, const std::vector<std::string>& env_extra, const std::string& log) {
   std::vector<std::string> all{kBinary};
   all.insert(all.end(), args.begin(), args.end());
   std::vector<std::string> env{"PCMDM_THREADS=1"};
@@ -79,8 +78,7 @@ int wait_for(pid_t pid, double seconds) {
   const auto deadline = Clock::now() + std::chrono::milliseconds(int64_t(seconds * 1000));
   while (Clock::now() < deadline) {
     int status = 0;
-    if (waitpid(pid, &status, WNOHANG) == pid)
-      return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    if (waitpid(pid, &status, WNOHANG) == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   kill(pid, SIGKILL);
@@ -197,9 +195,9 @@ TEST(DistributedTrain, LaunchRefusesWhatItSetsItself) {
   EXPECT_EQ(run(launch, f.dir + "/launch.log"), 2);
   EXPECT_NE(text_of(f.dir + "/launch.log").find("the launcher sets --rank"), std::string::npos)
       << text_of(f.dir + "/launch.log");
-  EXPECT_EQ(run({"train", "--data", f.data, "--out", f.dir + "/y", "--world-size", "2", "--rank", "2"},
-                f.dir + "/rank.log"),
-            2);
+  EXPECT_EQ(
+      run({"train", "--data", f.data, "--out", f.dir + "/y", "--world-size", "2", "--rank", "2"}, f.dir + "/rank.log"),
+      2);
   EXPECT_NE(text_of(f.dir + "/rank.log").find("rank 2 is outside 0..1"), std::string::npos)
       << text_of(f.dir + "/rank.log");
 }

@@ -39,15 +39,14 @@ double overfit_ratio(const Dataset& data, const std::string& tag) {
   std::filesystem::remove_all(dir);
   if (log.size() != 300u) return 0;
   const double start = mean_loss(log, 0, 10), end = mean_loss(log, 250, 50);
-  std::fprintf(stderr, "%zu pairs of %d dims: loss %.4f (steps 1-10) -> %.4f (steps 251-300)\n",
-               data.pairs.size(), data.dim, start, end);
+  std::fprintf(stderr, "%zu pairs of %d dims: loss %.4f (steps 1-10) -> %.4f (steps 251-300)\n", data.pairs.size(),
+               data.dim, start, end);
   return start / end;
 }
 
 TEST(Overfit, TinyModelFitsAFewRealClips) {
   const Dataset data = testing::bandai_dataset(
-      {"walk_normal_001", "run_normal_001", "wave-right-hand_normal_001", "raise-up-both-hands_normal_001"},
-      30, 40);
+      {"walk_normal_001", "run_normal_001", "wave-right-hand_normal_001", "raise-up-both-hands_normal_001"}, 30, 40);
   if (data.name.empty()) GTEST_SKIP() << "../shared not found (set PCMDM_SHARED): no Bandai clips";
   ASSERT_GE(data.pairs.size(), 2u);
   EXPECT_GT(overfit_ratio(data, "overfit-bandai"), 5.0);

@@ -142,8 +142,8 @@ TEST(GeometricLoss, FeatureKinematicsMatchesForwardKinematics) {
   for (int t = 0; t < T; ++t)
     for (int j = 0; j < sk.n_joints(); ++j)
       for (int c = 0; c < 3; ++c)
-        EXPECT_NEAR(p[0][t][j][c].item<double>(), expected[size_t(t) * sk.n_joints() + j][size_t(c)] * sk.metres_per_unit,
-                    1e-4)
+        EXPECT_NEAR(p[0][t][j][c].item<double>(),
+                    expected[size_t(t) * sk.n_joints() + j][size_t(c)] * sk.metres_per_unit, 1e-4)
             << "frame " << t << " joint " << j;
 }
 
@@ -171,8 +171,8 @@ TEST(GeometricLoss, ZeroForThePerfectPredictionAndLargeForAFlicker) {
   const torch::Tensor padded = torch::cat({flicker, torch::full({1, 2, D}, 1e3)}, 1);
   const torch::Tensor padded_x0 = torch::cat({x0, torch::zeros({1, 2, D})}, 1);
   const torch::Tensor padded_mask = torch::cat({mask, torch::zeros({1, 2}, torch::kBool)}, 1);
-  EXPECT_NEAR(geometric_loss(fk, padded, padded_x0, padded_mask, w).velocity.item<double>(), bad.velocity.item<double>(),
-              1e-6);
+  EXPECT_NEAR(geometric_loss(fk, padded, padded_x0, padded_mask, w).velocity.item<double>(),
+              bad.velocity.item<double>(), 1e-6);
 }
 
 }  // namespace

@@ -55,8 +55,7 @@ TEST(TrainConfig, BadConfigsAreNamedClearly) {
               apply_config_file(RunConfig{}, {{"train", {{"history", "past"}}}}, "c.json");
             }).find("unknown history source 'past'"),
             std::string::npos);
-  EXPECT_NE(error_of([] { read_json_file("/nonexistent/cfg.json"); }).find("/nonexistent/cfg.json"),
-            std::string::npos);
+  EXPECT_NE(error_of([] { read_json_file("/nonexistent/cfg.json"); }).find("/nonexistent/cfg.json"), std::string::npos);
 }
 
 TEST(TrainConfig, RunConfigRoundTripsThroughJson) {

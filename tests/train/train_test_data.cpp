@@ -38,8 +38,7 @@ Dataset synthetic_dataset(int sources, int pairs_per_source) {
     const Segment proto{0, {"move " + w, w + " motion"}};
     for (int p = 0; p < pairs_per_source; ++p) {
       const int n1 = 16 + (3 * p + s) % 9, n2 = 24 - (2 * p + s) % 9;
-      Sample pair{
-          "src" + std::to_string(s), Split::Train, 40 * p, {proto, proto}, motion(s, n1 + n2, 40 * p)};
+      Sample pair{"src" + std::to_string(s), Split::Train, 40 * p, {proto, proto}, motion(s, n1 + n2, 40 * p)};
       pair.segments[0].n_frames = n1;
       pair.segments[1].n_frames = n2;
       d.pairs.push_back(pair);
@@ -67,15 +66,15 @@ Dataset bandai_dataset(const std::vector<std::string>& clips, int max_len, int s
     d.fps = bvh.motion.fps;
     d.dim = feature_dim(bvh.skeleton.n_joints());
     const size_t cut = clip.rfind('_'), style = clip.rfind('_', cut - 1);
-    const std::vector<std::string> texts = bandai_texts(
-        "dataset-2_" + clip.substr(0, style), "dataset-2_" + clip.substr(style + 1, cut - style - 1));
+    const std::vector<std::string> texts =
+        bandai_texts("dataset-2_" + clip.substr(0, style), "dataset-2_" + clip.substr(style + 1, cut - style - 1));
     for (const PairCut& c : pair_cuts(bvh.motion.n_frames, d.min_len, max_len, stable_hash(clip))) {
-      d.pairs.push_back(make_sample(d.skeleton, bvh.motion, c.first, {{c.n1, texts}, {c.n2, texts}},
-                                    d.feature_options, clip, Split::Train));
+      d.pairs.push_back(make_sample(d.skeleton, bvh.motion, c.first, {{c.n1, texts}, {c.n2, texts}}, d.feature_options,
+                                    clip, Split::Train));
     }
     for (const Window& w : clip_windows(bvh.motion.n_frames, d.min_len, max_len))
-      d.clips.push_back(make_sample(d.skeleton, bvh.motion, w.first, {{w.n_frames, texts}}, d.feature_options,
-                                    clip, Split::Train));
+      d.clips.push_back(
+          make_sample(d.skeleton, bvh.motion, w.first, {{w.n_frames, texts}}, d.feature_options, clip, Split::Train));
     d.sources.push_back({clip, Split::Train, bvh.motion.n_frames});
   }
   compute_normalisation(d);

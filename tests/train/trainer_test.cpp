@@ -136,8 +136,7 @@ TEST(Trainer, CorruptedCheckpointIsRefusedAndThePreviousOneUsed) {
 
 TEST(Trainer, TruncatedCheckpointIsRefusedAndThePreviousOneUsed) {
   expect_fallback_to_step_2(
-      "truncated", [](const std::string& path) { fs::resize_file(path, fs::file_size(path) / 2); },
-      "truncated");
+      "truncated", [](const std::string& path) { fs::resize_file(path, fs::file_size(path) / 2); }, "truncated");
 }
 
 TEST(Trainer, NoUsableCheckpointIsAClearError) {

@@ -49,8 +49,7 @@ TEST(TrainingObjective, TextDropoutZeroesAboutOneInTenEmbeddings) {
   StepDraws draws = draw_step(batch_rng, 8, 8, 1000, 0.0);
   draws.keep_text_first = torch::tensor({1, 0, 1, 1, 0, 1, 1, 1}).to(torch::kBool);
   const GaussianDiffusion diffusion = GaussianDiffusion::cosine(1000, 1000, torch::kCPU);
-  const ObjectiveTerms terms =
-      pair_objective(*denoiser, *text, diffusion, batch, draws, HistorySource::Model);
+  const ObjectiveTerms terms = pair_objective(*denoiser, *text, diffusion, batch, draws, HistorySource::Model);
   for (int r = 0; r < 8; ++r) {
     const bool zero = terms.text_first[r].abs().max().item<float>() == 0.f;
     EXPECT_EQ(zero, r == 1 || r == 4) << "row " << r;
@@ -73,13 +72,11 @@ TEST(TrainingObjective, HistoryGtUsesRealFramesAndHistoryModelTheDetachedPredict
   const torch::Tensor real_end = last_frames(batch.first.x0, batch.first.lengths, 5);
 
   torch::manual_seed(draws.torch_seed);
-  const ObjectiveTerms gt =
-      pair_objective(*denoiser, *text, diffusion, batch, draws, HistorySource::GroundTruth);
+  const ObjectiveTerms gt = pair_objective(*denoiser, *text, diffusion, batch, draws, HistorySource::GroundTruth);
   EXPECT_TRUE(gt.past.equal(real_end));
 
   torch::manual_seed(draws.torch_seed);
-  const ObjectiveTerms model =
-      pair_objective(*denoiser, *text, diffusion, batch, draws, HistorySource::Model);
+  const ObjectiveTerms model = pair_objective(*denoiser, *text, diffusion, batch, draws, HistorySource::Model);
   EXPECT_FALSE(model.past.requires_grad());
   // The model's past is its own prediction of segment 1 from the same noisy input.
   torch::manual_seed(draws.torch_seed);
@@ -104,9 +101,8 @@ TEST(TrainingObjective, MdmConditionsNoSegmentOnThePast) {
   TrainRng rng(2);
   const TrainBatch batch = set.batch(0, 4, rng);
   const StepDraws draws = draw_step(rng, 4, 4, 1000, 0.1);
-  const ObjectiveTerms terms =
-      pair_objective(*denoiser, *text, GaussianDiffusion::cosine(1000, 1000, torch::kCPU), batch, draws,
-                     HistorySource::Model);
+  const ObjectiveTerms terms = pair_objective(*denoiser, *text, GaussianDiffusion::cosine(1000, 1000, torch::kCPU),
+                                              batch, draws, HistorySource::Model);
   EXPECT_FALSE(terms.past.defined());
   EXPECT_NEAR(terms.loss.item<double>(), terms.first.item<double>() + terms.second.item<double>(), 1e-5);
 }

@@ -43,10 +43,8 @@ TEST(TrainingSet, BatchesArePaddedNormalisedSegmentsWithMasks) {
     EXPECT_EQ(b.second.lengths[r].item<int64_t>(), n2);
     EXPECT_EQ(b.first.mask[r].sum().item<int64_t>(), n1);
     // Frame 3, dim 4 of segment 1 and frame 2, dim 7 of segment 2, normalised by hand.
-    EXPECT_NEAR(b.first.x0[r][3][4].item<float>(), (s.frame(3, data.dim)[4] - data.mean[4]) / data.std[4],
-                1e-5);
-    EXPECT_NEAR(b.second.x0[r][2][7].item<float>(),
-                (s.frame(n1 + 2, data.dim)[7] - data.mean[7]) / data.std[7], 1e-5);
+    EXPECT_NEAR(b.first.x0[r][3][4].item<float>(), (s.frame(3, data.dim)[4] - data.mean[4]) / data.std[4], 1e-5);
+    EXPECT_NEAR(b.second.x0[r][2][7].item<float>(), (s.frame(n1 + 2, data.dim)[7] - data.mean[7]) / data.std[7], 1e-5);
     if (n1 < b.first.x0.size(1)) {  // padding
       EXPECT_EQ(b.first.x0[r][n1].abs().sum().item<float>(), 0.f);
     }

@@ -160,14 +160,14 @@ target_link_libraries(pcmdm_load_test PRIVATE nlohmann_json::nlohmann_json Threa
 set_target_properties(pcmdm_load_test PROPERTIES EXCLUDE_FROM_ALL ON)
 
 # Operator-level profile of the denoiser's forward (docs/PERFORMANCE.md "Where the time goes").
-add_executable(pcmdm_profile_forward ${CMAKE_SOURCE_DIR}/bench/profile_forward.cpp)
+add_executable(pcmdm_profile_forward ${CMAKE_SOURCE_DIR}/bench/profile_forward.cpp ${CMAKE_SOURCE_DIR}/src/cli/cpu_threads.cpp)
 target_link_libraries(pcmdm_profile_forward PRIVATE pcmdm_model pcmdm_train)
 pcmdm_use_torch_pch(pcmdm_profile_forward)
 set_target_properties(pcmdm_profile_forward PROPERTIES EXCLUDE_FROM_ALL ON)
 
 # Where a frame-to-frame flicker enters: the sampling trace and the denoiser's temporal frequency
 # response (docs/QUALITY.md).
-add_executable(pcmdm_flicker_probe ${CMAKE_SOURCE_DIR}/bench/flicker_probe.cpp)
+add_executable(pcmdm_flicker_probe ${CMAKE_SOURCE_DIR}/bench/flicker_probe.cpp ${CMAKE_SOURCE_DIR}/src/cli/cpu_threads.cpp)
 target_link_libraries(pcmdm_flicker_probe PRIVATE pcmdm_model pcmdm_sampling pcmdm_data pcmdm_train)
 pcmdm_use_torch_pch(pcmdm_flicker_probe)
 set_target_properties(pcmdm_flicker_probe PROPERTIES EXCLUDE_FROM_ALL ON)

@@ -23,7 +23,7 @@
 #include "diffusion/gaussian_diffusion.h"
 #include "model/motion_model.h"
 #include "sampling/guided_denoiser.h"
-#include "train/cpu_threads.h"
+#include "cli/cpu_threads.h"
 #include "util/error.h"
 
 namespace {

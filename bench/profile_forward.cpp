@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "model/paper_size_config.h"
-#include "train/cpu_threads.h"
+#include "cli/cpu_threads.h"
 #include "util/heap_policy.h"
 
 namespace {

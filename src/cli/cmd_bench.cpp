@@ -20,7 +20,7 @@
 
 #include "cli/command.h"
 #include "cli/device.h"
-#include "train/cpu_threads.h"
+#include "cli/cpu_threads.h"
 #include "diffusion/gaussian_diffusion.h"
 #include "model/denoiser.h"
 #include "model/paper_size_config.h"

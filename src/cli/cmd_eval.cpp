@@ -8,7 +8,7 @@
 
 #include "cli/command.h"
 #include "cli/device.h"
-#include "train/cpu_threads.h"
+#include "cli/cpu_threads.h"
 #include "data/dataset_file.h"
 #include "eval/protocol.h"
 #include "eval/sweep.h"

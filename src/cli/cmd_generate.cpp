@@ -7,7 +7,7 @@
 #include "cli/device.h"
 #include "render/render.h"
 #include "sampling/stream_generator.h"
-#include "train/cpu_threads.h"
+#include "cli/cpu_threads.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
 #include "util/interrupt.h"

@@ -9,7 +9,7 @@
 
 #include "cli/command.h"
 #include "cli/device.h"
-#include "train/cpu_threads.h"
+#include "cli/cpu_threads.h"
 #include "serve/motion_server.h"
 #include "util/error.h"
 #include "util/interrupt.h"

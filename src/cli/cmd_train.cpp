@@ -10,7 +10,7 @@
 #include "cli/command.h"
 #include "cli/device.h"
 #include "data/dataset_file.h"
-#include "train/cpu_threads.h"
+#include "cli/cpu_threads.h"
 #include "train/distributed.h"
 #include "train/trainer.h"
 #include "util/atomic_file.h"

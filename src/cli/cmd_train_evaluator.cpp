@@ -5,7 +5,7 @@
 
 #include "cli/command.h"
 #include "cli/device.h"
-#include "train/cpu_threads.h"
+#include "cli/cpu_threads.h"
 #include "data/dataset_file.h"
 #include "eval/evaluator_training.h"
 #include "util/atomic_file.h"

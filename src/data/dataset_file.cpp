@@ -7,6 +7,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "motion/heading_names.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
 
@@ -31,18 +32,6 @@ bool little_endian() {
 template <typename T>
 void put(std::string& out, T v) {
   out.append(reinterpret_cast<const char*>(&v), sizeof v);
-}
-
-const char* heading_name(HeadingMode h) {
-  switch (h) {
-    case HeadingMode::Reference:
-      return "reference";
-    case HeadingMode::Robust:
-      return "robust";
-    case HeadingMode::None:
-      return "none";
-  }
-  return "?";
 }
 
 json vec3(const Vec3& v) { return json::array({v[0], v[1], v[2]}); }

@@ -1,12 +1,11 @@
 #include "eval/motion_clip.h"
 
-#include <zlib.h>
-
 #include <cmath>
 #include <set>
 #include <unordered_map>
 
 #include "io/safetensors.h"
+#include "io/safetensors_checksum.h"
 #include "text/safetensors_torch.h"
 #include "text/sinusoidal_positions.h"
 #include "util/atomic_file.h"
@@ -23,15 +22,6 @@ int positive(const nlohmann::json& j, const char* key, int fallback, const std::
   check_input(j[key].is_number_integer() && j[key].get<int64_t>() > 0 && j[key].get<int64_t>() < 1'000'000, where,
               std::string("evaluator \"") + key + "\" must be a positive integer");
   return j[key].get<int>();
-}
-
-uint32_t checksum(const SafeTensorsFile& f) {
-  uLong crc = crc32(0L, Z_NULL, 0);
-  for (const auto& [name, t] : f.tensors) {  // std::map: name order
-    crc = crc32(crc, reinterpret_cast<const Bytef*>(name.data()), uInt(name.size()));
-    crc = crc32(crc, t.data.data(), uInt(t.data.size()));
-  }
-  return uint32_t(crc);
 }
 
 }  // namespace
@@ -208,7 +198,7 @@ void MotionClipEvaluator::save(const std::string& dir) const {
   SafeTensorsFile weights = module_state(*net, "net.");
   weights.tensors["normalization.mean"] = SafeTensor::from_float(mean, {int64_t(mean.size())});
   weights.tensors["normalization.std"] = SafeTensor::from_float(std, {int64_t(std.size())});
-  weights.metadata["pcmdm.crc32"] = std::to_string(checksum(weights));
+  weights.metadata["pcmdm.crc32"] = std::to_string(safetensors_checksum(weights));
   weights.metadata["format"] = kFormat;
   nlohmann::json j;
   j["format"] = kFormat;
@@ -244,8 +234,8 @@ MotionClipEvaluator MotionClipEvaluator::load(const std::string& dir, torch::Dev
   }
   const SafeTensorsFile weights = read_safetensors(weights_path);
   auto crc = weights.metadata.find("pcmdm.crc32");
-  check_input(crc != weights.metadata.end() && crc->second == std::to_string(checksum(weights)), weights_path,
-              "checksum mismatch: the file is corrupted");
+  check_input(crc != weights.metadata.end() && crc->second == std::to_string(safetensors_checksum(weights)),
+              weights_path, "checksum mismatch: the file is corrupted");
   load_module_state(*ev.net, weights, weights_path, "net.");
   ev.mean = weights.at("normalization.mean", weights_path).as_float();
   ev.std = weights.at("normalization.std", weights_path).as_float();

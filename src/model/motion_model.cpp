@@ -1,10 +1,10 @@
 #include "model/motion_model.h"
 
-#include <zlib.h>
-
 #include <filesystem>
 
 #include "io/safetensors.h"
+#include "io/safetensors_checksum.h"
+#include "motion/heading_names.h"
 #include "text/builtin_text_encoder.h"
 #include "text/safetensors_torch.h"
 #include "util/atomic_file.h"
@@ -52,34 +52,6 @@ Skeleton skeleton_from_json(const nlohmann::json& j, const std::string& where) {
   return s;
 }
 
-const char* heading_name(HeadingMode m) {
-  switch (m) {
-    case HeadingMode::Reference:
-      return "reference";
-    case HeadingMode::Robust:
-      return "robust";
-    case HeadingMode::None:
-      return "none";
-  }
-  return "none";
-}
-
-HeadingMode heading_from_name(const std::string& name, const std::string& where) {
-  if (name == "reference") return HeadingMode::Reference;
-  if (name == "robust") return HeadingMode::Robust;
-  if (name == "none") return HeadingMode::None;
-  fail_input(where, "unknown heading mode '" + name + "'");
-}
-
-uint32_t checksum(const SafeTensorsFile& f) {
-  uLong crc = crc32(0L, Z_NULL, 0);
-  for (const auto& [name, t] : f.tensors) {  // std::map: name order
-    crc = crc32(crc, reinterpret_cast<const Bytef*>(name.data()), uInt(name.size()));
-    crc = crc32(crc, t.data.data(), uInt(t.data.size()));
-  }
-  return uint32_t(crc);
-}
-
 std::string resolve_dir(const std::string& path) {
   namespace fs = std::filesystem;
   std::error_code ec;
@@ -110,7 +82,7 @@ void MotionModel::save(const std::string& dir) const {
   for (auto& [name, t] : module_state(*text_module, "text.").tensors) weights.tensors[name] = t;
   weights.tensors["normalization.mean"] = SafeTensor::from_float(mean, {int64_t(mean.size())});
   weights.tensors["normalization.std"] = SafeTensor::from_float(std, {int64_t(std.size())});
-  weights.metadata["pcmdm.crc32"] = std::to_string(checksum(weights));
+  weights.metadata["pcmdm.crc32"] = std::to_string(safetensors_checksum(weights));
   weights.metadata["format"] = "pcmdm-model-1";
 
   nlohmann::json j;
@@ -157,8 +129,8 @@ MotionModel MotionModel::load(const std::string& path, torch::Device device) {
 
   SafeTensorsFile weights = read_safetensors(weights_path);
   auto crc = weights.metadata.find("pcmdm.crc32");
-  check_input(crc != weights.metadata.end() && crc->second == std::to_string(checksum(weights)), weights_path,
-              "checksum mismatch: the file is corrupted");
+  check_input(crc != weights.metadata.end() && crc->second == std::to_string(safetensors_checksum(weights)),
+              weights_path, "checksum mismatch: the file is corrupted");
   m.denoiser = Denoiser(m.config);
   load_module_state(*m.denoiser, weights, weights_path, "denoiser.");
   load_module_state(*m.text_module, weights, weights_path, "text.");

@@ -63,7 +63,22 @@ std::vector<double> nice_ticks(double lo, double hi, int target) {
   return ticks;
 }
 
+// Log-axis ticks: 1, 2 and 5 x 10^k inside [lo, hi] (log10 units); every mantissa when less than a
+// decade is shown.
+std::vector<std::pair<double, bool>> log_ticks(double lo, double hi) {
+  std::vector<std::pair<double, bool>> ticks;  // (value, labelled)
+  const bool narrow = hi - lo < 0.7;
+  for (int decade = int(std::floor(lo)); decade <= int(std::ceil(hi)); ++decade)
+    for (int m = 1; m <= 9; ++m) {
+      const double v = m * std::pow(10.0, decade), lv = std::log10(v);
+      if (lv >= lo - 1e-9 && lv <= hi + 1e-9) ticks.push_back({v, m == 1 || m == 2 || m == 5 || narrow});
+    }
+  return ticks;
+}
+
 Image draw_chart(const ChartSpec& spec) {
+  // On a log axis every y is drawn at log10(y); the frame works in those units.
+  const auto axis_y = [&](double y) { return spec.log_y ? (y > 0 ? std::log10(y) : NAN) : y; };
   Frame f;
   f.width = spec.width;
   f.height = spec.height;
@@ -72,25 +87,38 @@ Image draw_chart(const ChartSpec& spec) {
   double x_lo = std::numeric_limits<double>::infinity(), x_hi = -x_lo, y_lo = x_lo, y_hi = -x_lo;
   for (const auto& s : spec.series)
     for (const auto& p : s.points) {
-      if (!std::isfinite(p.mean) || !std::isfinite(p.x)) continue;
-      const double half = std::isfinite(p.interval) ? std::abs(p.interval) : 0;
+      if (!std::isfinite(axis_y(p.mean)) || !std::isfinite(p.x)) continue;
+      const double half = std::isfinite(p.interval) && !spec.log_y ? std::abs(p.interval) : 0;
       x_lo = std::min(x_lo, p.x), x_hi = std::max(x_hi, p.x);
-      y_lo = std::min(y_lo, p.mean - half), y_hi = std::max(y_hi, p.mean + half);
+      y_lo = std::min(y_lo, axis_y(p.mean) - half), y_hi = std::max(y_hi, axis_y(p.mean) + half);
     }
   const bool has_data = std::isfinite(x_lo);
   for (const auto& r : spec.references)
-    if (std::isfinite(r.y)) y_lo = std::min(y_lo, r.y), y_hi = std::max(y_hi, r.y);
+    if (std::isfinite(axis_y(r.y))) y_lo = std::min(y_lo, axis_y(r.y)), y_hi = std::max(y_hi, axis_y(r.y));
   if (!std::isfinite(y_lo)) y_lo = 0, y_hi = 1;
   if (!has_data) x_lo = 0, x_hi = 1;
   widen_if_flat(x_lo, x_hi);
   widen_if_flat(y_lo, y_hi);
+  if (spec.log_y && y_hi - y_lo < 0.3) {  // a flat curve still gets a readable axis
+    const double mid = 0.5 * (y_lo + y_hi);
+    y_lo = mid - 0.15, y_hi = mid + 0.15;
+  }
   const double x_pad = 0.06 * (x_hi - x_lo), y_pad = 0.08 * (y_hi - y_lo);
   f.x_lo = x_lo - x_pad, f.x_hi = x_hi + x_pad, f.y_lo = y_lo - y_pad, f.y_hi = y_hi + y_pad;
 
   const auto y_ticks = nice_ticks(f.y_lo, f.y_hi, 6), x_ticks = nice_ticks(f.x_lo, f.x_hi, 7);
   const double y_step = y_ticks.size() > 1 ? y_ticks[1] - y_ticks[0] : 1;
   const double x_step = x_ticks.size() > 1 ? x_ticks[1] - x_ticks[0] : 1;
-  for (double v : y_ticks) {
+  if (spec.log_y) {
+    for (auto [v, labelled] : log_ticks(f.y_lo, f.y_hi)) {
+      const double y = f.at(f.x_lo, std::log10(v)).y;
+      draw_line(img, {double(f.left), y}, {double(f.width - f.right), y}, 0.8, kGrid);
+      char label[32];
+      std::snprintf(label, sizeof label, "%g", v);
+      if (labelled) draw_text(img, f.left - 8 - text_width(label, 13), y - 8, label, 13, kInk);
+    }
+  }
+  for (double v : spec.log_y ? std::vector<double>{} : y_ticks) {
     const double y = f.at(f.x_lo, v).y;
     draw_line(img, {double(f.left), y}, {double(f.width - f.right), y}, 0.8, kGrid);
     const std::string label = tick_label(v, y_step);
@@ -108,10 +136,11 @@ Image draw_chart(const ChartSpec& spec) {
   draw_text(img, f.left, 10, fit_text(spec.title, 16, f.width - f.left - f.right, true), 16, kInk, true);
   draw_text(img, (f.width - text_width(spec.x_label, 13)) / 2, f.height - 24, spec.x_label, 13, kInk);
   draw_text(img, 8, f.top - 24, spec.y_label, 13, kInk);
+  if (!spec.note.empty()) draw_text(img, f.width - f.right - text_width(spec.note, 13), 12, spec.note, 13, kInk);
 
   for (const auto& r : spec.references) {
-    if (!std::isfinite(r.y)) continue;
-    const double y = f.at(f.x_lo, r.y).y;
+    if (!std::isfinite(axis_y(r.y))) continue;
+    const double y = f.at(f.x_lo, axis_y(r.y)).y;
     draw_dashed(img, {x0, y}, {x1, y}, 1.6, kReference);
     draw_text(img, x1 - 4 - text_width(r.label, 12), y - 17, r.label, 12, kReference);
   }
@@ -119,24 +148,26 @@ Image draw_chart(const ChartSpec& spec) {
   double legend_x = f.left + 10;
   for (size_t i = 0; i < spec.series.size(); ++i) {
     const auto& s = spec.series[i];
-    const Color c = kSeries[i % (sizeof kSeries / sizeof kSeries[0])];
+    const size_t palette = sizeof kSeries / sizeof kSeries[0];
+    const Color c = kSeries[(s.colour >= 0 ? size_t(s.colour) : i) % palette];
     std::vector<ChartPoint> pts;
     for (const auto& p : s.points)
-      if (std::isfinite(p.mean) && std::isfinite(p.x)) pts.push_back(p);
+      if (std::isfinite(axis_y(p.mean)) && std::isfinite(p.x)) pts.push_back({p.x, axis_y(p.mean), p.interval});
     std::sort(pts.begin(), pts.end(), [](const ChartPoint& a, const ChartPoint& b) { return a.x < b.x; });
     std::vector<Vec2> line;
     for (const auto& p : pts) {
       const Vec2 centre = f.at(p.x, p.mean);
       line.push_back(centre);
-      if (std::isfinite(p.interval) && p.interval > 0) {
+      if (std::isfinite(p.interval) && p.interval > 0 && !spec.log_y) {
         const Vec2 lo = f.at(p.x, p.mean - p.interval), hi = f.at(p.x, p.mean + p.interval);
         draw_line(img, lo, hi, 1.4, c);
         draw_line(img, {lo.x - 5, lo.y}, {lo.x + 5, lo.y}, 1.4, c);
         draw_line(img, {hi.x - 5, hi.y}, {hi.x + 5, hi.y}, 1.4, c);
       }
     }
-    draw_polyline(img, line, 2.2, c);
-    for (const auto& v : line) draw_disc(img, v, 4.0, c);
+    draw_polyline(img, line, s.line_width, c, s.opacity);
+    if (s.markers)
+      for (const auto& v : line) draw_disc(img, v, 4.0, c);
     if (!s.label.empty()) {
       draw_disc(img, {legend_x + 5, f.top + 12.0}, 4.5, c);
       legend_x += 14 + draw_text(img, legend_x + 14, f.top + 4.0, s.label, 12, kInk) + 18;

@@ -1,7 +1,8 @@
 #pragma once
 // A small line chart for measured results: one or more series of (x, mean, +-interval) points drawn
 // with error bars, optional horizontal reference lines (e.g. the Real row), linear axes with round
-// ticks, a title and axis labels. Used for the ablation sweeps (`pcmdm eval --sweep`).
+// ticks (or a log y axis), a title and axis labels. Used for the ablation sweeps (`pcmdm eval
+// --sweep`) and the training curves (loss.png, val.png).
 #include <string>
 #include <vector>
 
@@ -16,6 +17,11 @@ struct ChartPoint {
 struct ChartSeries {
   std::string label;
   std::vector<ChartPoint> points;  // drawn in x order
+  // Dense series (a loss per step) are drawn as a plain line: no markers, optionally faint.
+  bool markers = true;
+  double line_width = 2.2;
+  float opacity = 1.0f;
+  int colour = -1;  // index into the palette; -1 = the series' own index
 };
 
 struct ChartReference {
@@ -27,6 +33,8 @@ struct ChartSpec {
   std::string title, x_label, y_label;
   std::vector<ChartSeries> series;
   std::vector<ChartReference> references;  // dashed horizontal lines
+  bool log_y = false;  // log10 y axis (1-2-5 labels per decade); points <= 0 are skipped
+  std::string note;    // a line at the top right (e.g. the last value)
   int width = 720, height = 440;
 };
 

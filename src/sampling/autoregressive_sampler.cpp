@@ -9,10 +9,8 @@ namespace pcmdm {
 class AutoregressiveSampler : public Sampler {
  public:
   using Sampler::Sampler;
-  torch::Tensor sample(X0Predictor& model, const ReverseProcess& reverse, const std::vector<SegmentPlan>& segments,
+  torch::Tensor sample(X0Predictor& model, const ReverseProcess& reverse, const Plan& plan,
                        NoiseSource& noise) override;
-  std::string name() const override { return info().name; }
-  static SamplerInfo info();
 };
 
 torch::Tensor AutoregressiveSampler::sample(X0Predictor& model, const ReverseProcess& reverse,
@@ -29,15 +27,12 @@ torch::Tensor AutoregressiveSampler::sample(X0Predictor& model, const ReversePro
   return torch::cat(generated, 0);
 }
 
-SamplerInfo AutoregressiveSampler::info() {
-  SamplerInfo i;
-  i.name = "autoregressive";
-  i.summary = "PCMDM: each segment conditioned on the last h frames of the one before";
-  i.streams = true;
-  i.table_row = TableRow::PcmdmBase;
-  return i;
+static SamplerInfo autoregressive_sampler_info() {
+  return {/*name*/ "autoregressive",
+          /*summary*/ "PCMDM: each segment conditioned on the last h frames of the one before", /*streams*/ true,
+          /*why_not_streams*/ "", TableRow::PcmdmBase};
 }
 
-SamplerEntry autoregressive_sampler_entry() { return entry_of<AutoregressiveSampler>(); }
+SamplerEntry autoregressive_sampler_entry() { return entry_of<AutoregressiveSampler>(autoregressive_sampler_info()); }
 
 }  // namespace pcmdm

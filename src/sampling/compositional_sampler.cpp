@@ -118,7 +118,7 @@ torch::Tensor CompositionalSampler::sample(X0Predictor& model, const ReverseProc
   return canvas;
 }
 
-SamplerInfo CompositionalSampler::info() {
+static SamplerInfo compositional_sampler_info() {
   SamplerInfo i;
   i.name = "compositional";
   i.summary =
@@ -142,6 +142,6 @@ SamplerInfo CompositionalSampler::info() {
   return i;
 }
 
-SamplerEntry compositional_sampler_entry() { return entry_of<CompositionalSampler>(); }
+SamplerEntry compositional_sampler_entry() { return entry_of<CompositionalSampler>(compositional_sampler_info()); }
 
 }  // namespace pcmdm

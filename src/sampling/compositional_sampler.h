@@ -16,10 +16,8 @@ struct Window {
 class CompositionalSampler : public Sampler {
  public:
   using Sampler::Sampler;
-  torch::Tensor sample(X0Predictor& model, const ReverseProcess& reverse, const std::vector<SegmentPlan>& segments,
+  torch::Tensor sample(X0Predictor& model, const ReverseProcess& reverse, const Plan& plan,
                        NoiseSource& noise) override;
-  std::string name() const override { return info().name; }
-  static SamplerInfo info();
 
   // Eq. 11: the windows X'^i on a canvas of segments with these lengths.
   static std::vector<Window> make_windows(const std::vector<SegmentPlan>& segments, int transition_frames);

@@ -8,10 +8,8 @@ namespace pcmdm {
 class IndependentSampler : public Sampler {
  public:
   using Sampler::Sampler;
-  torch::Tensor sample(X0Predictor& model, const ReverseProcess& reverse, const std::vector<SegmentPlan>& segments,
+  torch::Tensor sample(X0Predictor& model, const ReverseProcess& reverse, const Plan& plan,
                        NoiseSource& noise) override;
-  std::string name() const override { return info().name; }
-  static SamplerInfo info();
 };
 
 torch::Tensor IndependentSampler::sample(X0Predictor& model, const ReverseProcess& reverse,
@@ -35,15 +33,12 @@ torch::Tensor IndependentSampler::sample(X0Predictor& model, const ReverseProces
   return torch::cat(parts, 0);
 }
 
-SamplerInfo IndependentSampler::info() {
-  SamplerInfo i;
-  i.name = "independent";
-  i.summary = "MDM's baseline: every segment on its own, in one batch (transitions jump)";
-  i.streams = true;
-  i.table_row = TableRow::MdmBase;
-  return i;
+static SamplerInfo independent_sampler_info() {
+  return {/*name*/ "independent",
+          /*summary*/ "MDM's baseline: every segment on its own, in one batch (transitions jump)", /*streams*/ true,
+          /*why_not_streams*/ "", TableRow::MdmBase};
 }
 
-SamplerEntry independent_sampler_entry() { return entry_of<IndependentSampler>(); }
+SamplerEntry independent_sampler_entry() { return entry_of<IndependentSampler>(independent_sampler_info()); }
 
 }  // namespace pcmdm

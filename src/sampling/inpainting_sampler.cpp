@@ -35,7 +35,7 @@ torch::Tensor InpaintingSampler::sample(X0Predictor& model, const ReverseProcess
   return torch::cat(generated, 0);
 }
 
-SamplerInfo InpaintingSampler::info() {
+static SamplerInfo inpainting_sampler_info() {
   SamplerInfo i;
   i.name = "inpainting";
   i.summary = "Past Inpainting Sampling (Eq. 8): each segment starts from the last k frames of the one before";
@@ -53,6 +53,6 @@ SamplerInfo InpaintingSampler::info() {
   return i;
 }
 
-SamplerEntry inpainting_sampler_entry() { return entry_of<InpaintingSampler>(); }
+SamplerEntry inpainting_sampler_entry() { return entry_of<InpaintingSampler>(inpainting_sampler_info()); }
 
 }  // namespace pcmdm

@@ -9,10 +9,8 @@ namespace pcmdm {
 class InpaintingSampler : public Sampler {
  public:
   using Sampler::Sampler;
-  torch::Tensor sample(X0Predictor& model, const ReverseProcess& reverse, const std::vector<SegmentPlan>& segments,
+  torch::Tensor sample(X0Predictor& model, const ReverseProcess& reverse, const Plan& plan,
                        NoiseSource& noise) override;
-  std::string name() const override { return info().name; }
-  static SamplerInfo info();
   // The first k frames of each later segment's final sample, before they were removed: equal to
   // the known frames they were inpainted from (kept for tests and diagnostics).
   const std::vector<torch::Tensor>& inpainted_prefixes() const { return inpainted_prefixes_; }

@@ -20,14 +20,14 @@ struct SegmentPlan {
   torch::Tensor text_emb;  // [E], computed once per prompt
   int n_frames = 0;        // L_i
 };
+using Plan = std::vector<SegmentPlan>;  // one entry per segment, in order
 
 class Sampler {
  public:
   explicit Sampler(SamplerOptions options) : options_(std::move(options)) {}
   virtual ~Sampler() = default;
-  virtual torch::Tensor sample(X0Predictor& model, const ReverseProcess& reverse,
-                               const std::vector<SegmentPlan>& segments, NoiseSource& noise) = 0;
-  virtual std::string name() const = 0;
+  virtual torch::Tensor sample(X0Predictor& model, const ReverseProcess& reverse, const Plan& plan,
+                               NoiseSource& noise) = 0;
   const SamplerOptions& options() const { return options_; }
 
  protected:

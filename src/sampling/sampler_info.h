@@ -3,7 +3,7 @@
 // for, whether a serve session can grow prompt by prompt with it, which row of the paper's tables
 // it is, and how many frames the network sees for each segment (its margin). Plain C++ (no
 // LibTorch): request parsers validate against these before any tensor exists. Each sampler
-// declares its own (its static info()); sampler_registry.h lists them.
+// declares its own (in <name>_sampler.cpp); samplers.def lists them.
 #include <functional>
 #include <string>
 #include <vector>

@@ -15,10 +15,10 @@ struct SamplerEntry {
   std::unique_ptr<Sampler> (*make)(const SamplerOptions& options);
 };
 
-// What a sampler's <name>_sampler_entry() returns: its info() and a factory.
+// What a sampler's <name>_sampler_entry() returns: its info and a factory.
 template <class ConcreteSampler>
-SamplerEntry entry_of() {
-  return {ConcreteSampler::info(),
+SamplerEntry entry_of(SamplerInfo info) {
+  return {std::move(info),
           [](const SamplerOptions& o) -> std::unique_ptr<Sampler> { return std::make_unique<ConcreteSampler>(o); }};
 }
 

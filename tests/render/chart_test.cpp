@@ -55,6 +55,30 @@ TEST(Chart, PointsRiseWithTheirValues) {
   EXPECT_GT(left, right + 100) << "higher values must be drawn higher up";
 }
 
+// On a log axis 10 lies halfway between 1 and 100 (a linear one would put it near the bottom), and
+// points <= 0 are left out instead of breaking the axis.
+TEST(Chart, LogAxisPutsEqualRatiosAtEqualHeights) {
+  ChartSpec spec;
+  spec.log_y = true;
+  spec.series = {{"", {{0, 1, 0}, {1, 10, 0}, {2, 100, 0}, {3, -5, 0}}}};
+  const Image img = draw_chart(spec);
+  auto row_of = [&](int x_centre) {
+    double sum = 0;
+    int n = 0;
+    for (int y = 60; y < img.height - 58; ++y)
+      for (int x = x_centre - 3; x <= x_centre + 3; ++x)
+        if (is_blueish(img, x, y)) sum += y, ++n;
+    return n ? sum / n : NAN;
+  };
+  // x = 0..2 (3 is skipped) padded by 6 %: the frame's x spans [-0.12, 2.12] over [84, w - 28].
+  const double w = img.width - 84 - 28;
+  auto px = [&](double x) { return int(84 + w * (x + 0.12) / 2.24); };
+  const double y1 = row_of(px(0)), y10 = row_of(px(1)), y100 = row_of(px(2));
+  ASSERT_TRUE(std::isfinite(y1) && std::isfinite(y10) && std::isfinite(y100));
+  EXPECT_NEAR(y10, 0.5 * (y1 + y100), 4.0);
+  EXPECT_GT(y1, y100 + 100);
+}
+
 TEST(Chart, ReferenceLineIsDrawnAtItsValue) {
   ChartSpec spec;
   spec.series = {{"", {{1, 0.0, 0}, {2, 1.0, 0}}}};

@@ -1,4 +1,4 @@
-#include "train/cpu_threads.h"
+#include "cli/cpu_threads.h"
 
 #include <dlfcn.h>
 #include <torch/torch.h>

@@ -22,6 +22,8 @@ pcmdm_fuzz_target(checkpoint LIBS pcmdm_io ZLIB::ZLIB
                   SOURCES ${CMAKE_SOURCE_DIR}/src/train/checkpoint_integrity.cpp)
 pcmdm_fuzz_target(babel_json LIBS pcmdm_data)
 pcmdm_fuzz_target(dataset_file LIBS pcmdm_data)
+pcmdm_fuzz_target(wordnet LIBS pcmdm_util
+                  SOURCES ${CMAKE_SOURCE_DIR}/src/text/wordnet.cpp)
 pcmdm_fuzz_target(prompt_json LIBS pcmdm_util
                   SOURCES ${CMAKE_SOURCE_DIR}/src/sampling/prompt.cpp)
 pcmdm_fuzz_target(http_request LIBS pcmdm_export

@@ -9,7 +9,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
 shift || true
-all=(bvh gltf npy npz safetensors checkpoint babel_json dataset_file prompt_json http_request)
+all=(bvh gltf npy npz safetensors checkpoint babel_json dataset_file prompt_json http_request wordnet)
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=("${all[@]}")
 command -v clang++ >/dev/null || { echo "fuzz.sh: needs clang++ (apt-get install clang libclang-rt-14-dev)" >&2; exit 2; }

@@ -34,8 +34,10 @@ WordPos pos_from_letter(char c, const std::string& where) {
 std::string_view find_line(const std::string& file, const std::string& key) {
   size_t lo = 0, hi = file.size();
   while (lo < hi) {
-    size_t mid = lo + (hi - lo) / 2;
-    size_t start = file.rfind('\n', mid);
+    const size_t mid = lo + (hi - lo) / 2;
+    // The line holding byte `mid` (a '\n' at mid ends that line), so that lo <= start <= mid < hi:
+    // both branches below shrink [lo, hi), whatever the bytes are.
+    size_t start = mid == 0 ? std::string::npos : file.rfind('\n', mid - 1);
     start = start == std::string::npos ? 0 : start + 1;
     size_t end = file.find('\n', start);
     if (end == std::string::npos) end = file.size();
@@ -112,7 +114,8 @@ std::vector<std::string> WordNet::index_fields(const std::string& lemma, WordPos
   check_input(f.size() >= 4, where, "truncated index line");
   const size_t synset_cnt = std::strtoul(f[2].c_str(), nullptr, 10);
   const size_t p_cnt = std::strtoul(f[3].c_str(), nullptr, 10);
-  check_input(f.size() == 4 + p_cnt + 2 + synset_cnt, where, "index line does not list its synsets");
+  check_input(p_cnt < f.size() && synset_cnt < f.size() && f.size() == 4 + p_cnt + 2 + synset_cnt, where,
+              "index line does not list its synsets");  // the bounds first: the sum must not wrap
   return f;
 }
 
@@ -170,9 +173,10 @@ Synset WordNet::synset(WordPos pos, int64_t offset) const {
   const std::string where = path + ": synset " + std::to_string(offset);
   std::ifstream in(path, std::ios::binary);
   check_input(bool(in), path, "cannot open");
+  check_input(offset >= 0, where, "negative offset");
   in.seekg(offset);
   std::string line;
-  check_input(offset >= 0 && bool(std::getline(in, line)), where, "offset past the end of the file");
+  check_input(bool(std::getline(in, line)), where, "offset past the end of the file");
   const size_t bar = line.find(" | ");
   const auto f = fields(std::string_view(line).substr(0, bar));
   // synset_offset lex_filenum ss_type w_cnt word lex_id ... p_cnt [ptr] ... [frames] | gloss
@@ -184,7 +188,8 @@ Synset WordNet::synset(WordPos pos, int64_t offset) const {
   s.lex_file = std::atoi(f[1].c_str());
   const size_t w_cnt = std::strtoul(f[3].c_str(), nullptr, 16);
   size_t i = 4;
-  check_input(f.size() >= i + 2 * w_cnt + 1, where, "truncated word list");
+  // Counts are compared by division: a huge count must not wrap the product (fuzz_wordnet found it).
+  check_input(f.size() > i && w_cnt <= (f.size() - i - 1) / 2, where, "truncated word list");
   for (size_t k = 0; k < w_cnt; ++k, i += 2) {
     std::string w = lower(f[i]);
     const size_t marker = w.find('(');  // adjective markers: "(a)", "(p)", "(ip)"
@@ -192,7 +197,7 @@ Synset WordNet::synset(WordPos pos, int64_t offset) const {
     s.words.push_back(w);
   }
   const size_t p_cnt = std::strtoul(f[i++].c_str(), nullptr, 10);
-  check_input(f.size() >= i + 4 * p_cnt, where, "truncated pointer list");
+  check_input(p_cnt <= (f.size() - i) / 4, where, "truncated pointer list");
   for (size_t k = 0; k < p_cnt; ++k, i += 4) {
     SynsetPointer p;
     p.symbol = f[i];

@@ -86,6 +86,42 @@ TEST(WordNet, BaseFormsFollowExceptionsThenMorphyRules) {
   std::filesystem::remove_all(t.dir);
 }
 
+// Found by fuzz/fuzz_wordnet.cpp: a lookup of a word that sorts before every line looped forever
+// when the search's midpoint fell on a line's '\n' (the line after it was taken, and the range
+// stopped shrinking). Every lookup must end, whatever the files hold.
+TEST(WordNet, LookupsEndOnAnySortedOrUnsortedFile) {
+  const TinyWordNet t = tiny_wordnet();
+  for (const char* index : {"b v 1 0 1 0 00000000\nc v 1 0 1 0 00000000\n", "\n\n\n\nz\n", "c\nb\na\n\n", "\n"}) {
+    write_file_atomic(t.dir + "/index.verb", index);
+    write_file_atomic(t.dir + "/verb.exc", index);
+    const WordNet wn = WordNet::open(t.dir);
+    for (const char* word : {"a", "b", "c", "d", "", "zz"}) {
+      try {  // an answer, or BadInput for a malformed line it lands on
+        wn.has(word, WordPos::Verb);
+        wn.base_forms(word, WordPos::Verb);
+      } catch (const Error& e) {
+        EXPECT_EQ(e.kind(), ErrorKind::BadInput) << e.what();
+      }
+    }
+  }
+  write_file_atomic(t.dir + "/index.verb", "b v 1 0 1 0 00000000  \nc v 1 0 1 0 00000000  \n");
+  EXPECT_FALSE(WordNet::open(t.dir).has("a", WordPos::Verb));
+}
+
+// Found by fuzz/fuzz_wordnet.cpp: counts near 2^64 wrapped the length checks (count * 2 + 5 became
+// small) and the reader indexed past its fields. They are BadInput now.
+TEST(WordNet, HugeCountsAreBadInputNotReadsPastTheLine) {
+  const TinyWordNet t = tiny_wordnet();
+  write_file_atomic(t.dir + "/index.verb", "walk v 1 18446744073709551611 1 0 00000000  \n");
+  EXPECT_THROW(WordNet::open(t.dir).tagged_senses("walk", WordPos::Verb), Error);
+  write_file_atomic(t.dir + "/index.verb", "walk v 1 0 1 0 00000000  \n");
+  write_file_atomic(t.dir + "/data.verb", "00000000 38 v 8000000000000000 walk 0 000 | x\n");
+  EXPECT_THROW(WordNet::open(t.dir).synset(WordPos::Verb, 0), Error);
+  write_file_atomic(t.dir + "/data.verb", "00000000 38 v 01 walk 0 4611686018427387904 | x\n");
+  EXPECT_THROW(WordNet::open(t.dir).synset(WordPos::Verb, 0), Error);
+  EXPECT_THROW(WordNet::open(t.dir).synset(WordPos::Verb, -5), Error);
+}
+
 TEST(WordNet, BadFilesAreOneLineErrorsNamingThem) {
   const TinyWordNet t = tiny_wordnet();
   const WordNet wn = WordNet::open(t.dir);

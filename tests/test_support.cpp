@@ -43,16 +43,6 @@ bpy.context.scene.frame_end = 1  # the importer only ever extends the scene's ra
 bpy.ops.import_anim.bvh(filepath=path, update_scene_fps=True, update_scene_duration=True)
 arm = [o for o in bpy.context.scene.objects if o.type == 'ARMATURE'][0]
 scene = bpy.context.scene
-print('PCMDM bones %d' % len(arm.data.bones))
-print('PCMDM frames %d %d' % (scene.frame_start, scene.frame_end))
-action = arm.animation_data.action
-print('PCMDM action %d %d' % (round(action.frame_range[0]), round(action.frame_range[1])))
-print('PCMDM fps %.6f' % (scene.render.fps / scene.render.fps_base))
-for frame in (round(action.frame_range[0]), round(action.frame_range[1])):
-    scene.frame_set(frame)
-    for bone in arm.pose.bones:
-        h = arm.matrix_world @ bone.head
-        print('PCMDM head %d %s %.6f %.6f %.6f' % (frame, bone.name, h.x, h.y, h.z))
 )PY";
 
 // glTF: the scene's fps is set first (the importer places key i at time * fps); the armature's
@@ -72,6 +62,11 @@ bpy.ops.import_scene.gltf(filepath=path)
 arms = [o for o in scene.objects if o.type == 'ARMATURE']
 print('PCMDM armatures %d' % len(arms))
 arm = arms[0]
+)PY";
+
+// What both importers' scripts end with: the imported armature `arm` in `scene`, reported as the
+// "PCMDM ..." lines parse_blender_output reads.
+const char* kReportScript = R"PY(
 print('PCMDM bones %d' % len(arm.data.bones))
 print('PCMDM frames %d %d' % (scene.frame_start, scene.frame_end))
 action = arm.animation_data.action
@@ -125,14 +120,14 @@ bool blender_on_path() { return std::system("command -v blender > /dev/null 2>&1
 
 BlenderImport blender_import_bvh(const std::string& bvh_path, const std::string& work_dir) {
   const std::string script = work_dir + "/import.py";
-  std::ofstream(script) << kScript;
+  std::ofstream(script) << kScript << kReportScript;
   return parse_blender_output(
       run_command("timeout 300 blender -b --factory-startup --python '" + script + "' -- '" + bvh_path + "' 2>&1"));
 }
 
 BlenderImport blender_import_gltf(const std::string& glb_path, double fps, const std::string& work_dir) {
   const std::string script = work_dir + "/import_gltf.py";
-  std::ofstream(script) << kGltfScript;
+  std::ofstream(script) << kGltfScript << kReportScript;
   return parse_blender_output(run_command("timeout 300 blender -b --factory-startup --python '" + script + "' -- '" +
                                           glb_path + "' " + std::to_string(fps) + " 2>&1"));
 }

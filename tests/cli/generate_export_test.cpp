@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "io/bvh.h"
@@ -47,6 +48,8 @@ TEST(GenerateExport, ThreePromptStreamWritesEveryOutputAndBlenderImportsTheBvh) 
   if (file_exists(std::string(PCMDM_SOURCE_DIR) + "/web/node_modules/gltf-validator/package.json")) {
     const std::string report = testing::run_command("node '" + validator + "' '" + out + "/motion.glb' 2>&1");
     EXPECT_NE(report.find("\"numErrors\":0"), std::string::npos) << report;
+  } else {
+    std::cout << "[ note     ] gltf-validator is not installed (cd web && npm ci): motion.glb not validated\n";
   }
 
   if (!testing::blender_on_path()) GTEST_SKIP() << "blender is not on PATH (apt-get install blender)";

@@ -3,6 +3,7 @@
 #include <torch/torch.h>
 
 #include <atomic>
+#include <cmath>
 #include <chrono>
 #include <cstdio>
 #include <thread>
@@ -10,6 +11,7 @@
 #include "cli/command.h"
 #include "cli/device.h"
 #include "cli/cpu_threads.h"
+#include "sampling/prompt.h"
 #include "serve/motion_server.h"
 #include "util/error.h"
 #include "util/interrupt.h"
@@ -30,6 +32,9 @@ void run_serve(ServeArgs a) {
               "must be between 1 and --max-steps");
   check_input(a.idle_minutes > 0, "--session-idle-minutes", "must be positive");
   check_input(l.max_queue_wait_seconds > 0, "--queue-wait", "must be positive");
+  check_input(
+      std::isfinite(l.max_prompt_seconds) && l.max_prompt_seconds > 0 && l.max_prompt_seconds <= kMaxPromptSeconds,
+      "--max-prompt-seconds", "must be positive and at most " + std::to_string(int(kMaxPromptSeconds)));
   l.session_idle_seconds = a.idle_minutes * 60;
   signal(SIGPIPE, SIG_IGN);
   install_interrupt_handler();  // first: a Ctrl-C while the model loads still stops cleanly
@@ -66,6 +71,10 @@ void setup(CLI::App& app) {
   sub->add_option("--steps", l.default_steps, "Default diffusion steps (respaced) when a request gives none")
       ->capture_default_str();
   sub->add_option("--max-steps", l.max_steps, "Most diffusion steps a request may ask for")->capture_default_str();
+  sub->add_option("--max-prompt-seconds", l.max_prompt_seconds,
+                  "Longest prompt a request may ask for; prompts longer than the model's trained length are "
+                  "generated as several windows of the same text")
+      ->capture_default_str();
   sub->add_option("--max-sessions", l.max_sessions, "Most open streaming sessions")->capture_default_str();
   sub->add_option("--max-segments", l.max_segments_per_session, "Most segments per session")->capture_default_str();
   sub->add_option("--session-idle-minutes", a->idle_minutes, "Idle sessions are dropped after this long")

@@ -45,15 +45,9 @@ void add_warning(Dataset& ds, const std::string& w, int& dropped) {
 Dataset prepare_babel(const std::string& root, const PrepareOptions& opt) {
   std::error_code ec;
   check_input(fs::is_directory(root, ec), root, "not a directory");
-  Dataset ds;
-  ds.name = "babel";
-  ds.fps = opt.fps;
-  ds.min_len = opt.min_len;
-  ds.max_len = opt.max_len;
-  ds.feature_options = FeatureOptions::smpl_reference();
+  Dataset ds = empty_dataset("babel", opt, FeatureOptions::smpl_reference(), Split::Val);  // BABEL's public split
   ds.skeleton = Skeleton::smpl_neutral();
   ds.dim = feature_dim(ds.skeleton.n_joints());
-  ds.eval_split = Split::Val;  // BABEL's public evaluation split
 
   struct Entry {
     BabelSequence seq;

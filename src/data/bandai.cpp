@@ -87,13 +87,7 @@ bool read_clip_labels(const fs::path& json_path, const std::vector<std::string>&
 }  // namespace
 
 Dataset prepare_bandai(const std::string& root, const PrepareOptions& opt) {
-  Dataset ds;
-  ds.name = "bandai";
-  ds.fps = opt.fps;
-  ds.min_len = opt.min_len;
-  ds.max_len = opt.max_len;
-  ds.feature_options = FeatureOptions{HeadingMode::Robust, false};
-  ds.eval_split = Split::Test;
+  Dataset ds = empty_dataset("bandai", opt, FeatureOptions{HeadingMode::Robust, false}, Split::Test);
 
   // Pass 1: labels of every clip (cheap), so the split does not depend on `limit`.
   std::vector<BandaiClip> clips;

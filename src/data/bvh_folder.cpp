@@ -77,13 +77,7 @@ bool is_bvh(const fs::path& p) {
 Dataset prepare_bvh_folder(const std::string& root, const PrepareOptions& opt) {
   std::error_code ec;
   check_input(fs::is_directory(root, ec), root, "not a directory");
-  Dataset ds;
-  ds.name = "bvh";
-  ds.fps = opt.fps;
-  ds.min_len = opt.min_len;
-  ds.max_len = opt.max_len;
-  ds.feature_options = FeatureOptions{HeadingMode::Robust, false};
-  ds.eval_split = Split::Test;
+  Dataset ds = empty_dataset("bvh", opt, FeatureOptions{HeadingMode::Robust, false}, Split::Test);
 
   std::vector<fs::path> files;
   for (auto it = fs::recursive_directory_iterator(root, fs::directory_options::skip_permission_denied, ec);

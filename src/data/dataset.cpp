@@ -79,25 +79,14 @@ void compute_normalisation(Dataset& ds) {
   }
 }
 
-namespace {
-void add(SplitCounts& c, const Sample& s, bool pair) {
-  (pair ? c.pairs : c.clips) += 1;
-  (pair ? c.pair_frames : c.clip_frames) += s.n_frames();
-}
-}  // namespace
-
 DatasetSummary summarise(const Dataset& ds) {
   DatasetSummary r;
-  for (const Source& s : ds.sources) {
-    for (SplitCounts* c : {&r.per_split[int(s.split)], &r.total}) {
-      c->sources += 1;
-      c->source_frames += s.n_frames;
-    }
-  }
+  for (const Source& s : ds.sources)
+    for (SplitCounts* c : {&r.per_split[int(s.split)], &r.total}) c->sources.add(s.n_frames);
   for (const Sample& s : ds.clips)
-    for (SplitCounts* c : {&r.per_split[int(s.split)], &r.total}) add(*c, s, false);
+    for (SplitCounts* c : {&r.per_split[int(s.split)], &r.total}) c->clips.add(s.n_frames());
   for (const Sample& s : ds.pairs)
-    for (SplitCounts* c : {&r.per_split[int(s.split)], &r.total}) add(*c, s, true);
+    for (SplitCounts* c : {&r.per_split[int(s.split)], &r.total}) c->pairs.add(s.n_frames());
   r.vocabulary = static_cast<int>(text_vocabulary(ds).size());
   return r;
 }
@@ -113,9 +102,9 @@ std::string format_summary(const Dataset& ds) {
                 "clips", "clip frm", "pairs", "pair frm");
   out += line;
   auto row = [&](const char* name, const SplitCounts& c) {
-    std::snprintf(line, sizeof line, "%-6s %8d %10lld %7.2f %8d %10lld %7d %10lld\n", name, c.sources,
-                  static_cast<long long>(c.source_frames), r.hours(c.source_frames, ds.fps), c.clips,
-                  static_cast<long long>(c.clip_frames), c.pairs, static_cast<long long>(c.pair_frames));
+    std::snprintf(line, sizeof line, "%-6s %8d %10lld %7.2f %8d %10lld %7d %10lld\n", name, c.sources.count,
+                  static_cast<long long>(c.sources.frames), r.hours(c.sources.frames, ds.fps), c.clips.count,
+                  static_cast<long long>(c.clips.frames), c.pairs.count, static_cast<long long>(c.pairs.frames));
     out += line;
   };
   for (Split s : {Split::Train, Split::Val, Split::Test}) row(split_name(s), r.per_split[int(s)]);

@@ -66,13 +66,14 @@ struct Dataset {
 // (a constant dimension) becomes 1, so normalising never divides by ~0.
 void compute_normalisation(Dataset& dataset);
 
+struct Tally {
+  int count = 0;
+  int64_t frames = 0;
+  void add(int64_t n_frames) { ++count, frames += n_frames; }
+};
+
 struct SplitCounts {
-  int sources = 0;
-  int64_t source_frames = 0;
-  int clips = 0;
-  int64_t clip_frames = 0;
-  int pairs = 0;
-  int64_t pair_frames = 0;
+  Tally sources, clips, pairs;
 };
 
 struct DatasetSummary {

@@ -7,6 +7,18 @@
 
 namespace pcmdm {
 
+Dataset empty_dataset(const std::string& name, const PrepareOptions& options, const FeatureOptions& features,
+                      Split eval_split) {
+  Dataset ds;
+  ds.name = name;
+  ds.fps = options.fps;
+  ds.min_len = options.min_len;
+  ds.max_len = options.max_len;
+  ds.feature_options = features;
+  ds.eval_split = eval_split;
+  return ds;
+}
+
 Dataset prepare_dataset(const std::string& kind, const std::string& root, const PrepareOptions& options) {
   check_input(options.min_len >= 1 && options.max_len >= options.min_len, "--max-len",
               "segment lengths must satisfy 1 <= min_len <= max_len (got " + std::to_string(options.min_len) + ".." +

@@ -23,6 +23,11 @@ struct PrepareOptions {
   std::function<void(int64_t done, int64_t total)> progress;  // called after each source
 };
 
+// A data set with no sources yet: its name, the options' rate and segment lengths, how its
+// features are canonicalised and which split `pcmdm eval` uses.
+Dataset empty_dataset(const std::string& name, const PrepareOptions& options, const FeatureOptions& features,
+                      Split eval_split);
+
 Dataset prepare_bandai(const std::string& root, const PrepareOptions& options);
 Dataset prepare_babel(const std::string& root, const PrepareOptions& options);
 Dataset prepare_bvh_folder(const std::string& root, const PrepareOptions& options);

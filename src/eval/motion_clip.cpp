@@ -11,18 +11,12 @@
 #include "util/atomic_file.h"
 #include "util/error.h"
 #include "util/json_file.h"
+#include "util/json_fields.h"
 
 namespace pcmdm {
 namespace {
 
 constexpr const char* kFormat = "pcmdm-evaluator-1";
-
-int positive(const nlohmann::json& j, const char* key, int fallback, const std::string& where) {
-  if (!j.contains(key)) return fallback;
-  check_input(j[key].is_number_integer() && j[key].get<int64_t>() > 0 && j[key].get<int64_t>() < 1'000'000, where,
-              std::string("evaluator \"") + key + "\" must be a positive integer");
-  return j[key].get<int>();
-}
 
 }  // namespace
 
@@ -63,18 +57,18 @@ MotionClipConfig MotionClipConfig::from_json(const nlohmann::json& j, const std:
     check_input(known.count(key) || key.rfind('_', 0) == 0, where, "unknown evaluator config key \"" + key + "\"");
   MotionClipConfig c =
       j.contains("preset") && j["preset"].is_string() ? preset(j["preset"].get<std::string>(), where) : small();
-  c.feature_dim = positive(j, "feature_dim", c.feature_dim, where);
-  c.latent_dim = positive(j, "latent_dim", c.latent_dim, where);
-  c.num_heads = positive(j, "num_heads", c.num_heads, where);
-  c.ff_dim = positive(j, "ff_dim", c.ff_dim, where);
-  c.num_layers = positive(j, "num_layers", c.num_layers, where);
-  c.embed_dim = positive(j, "embed_dim", c.embed_dim, where);
-  c.max_frames = positive(j, "max_frames", c.max_frames, where);
-  if (j.contains("dropout")) {
-    check_input(j["dropout"].is_number() && j["dropout"] >= 0.0 && j["dropout"] < 1.0, where,
-                "evaluator \"dropout\" must be in [0, 1)");
-    c.dropout = j["dropout"];
-  }
+  const std::string what = "evaluator";
+  using C = MotionClipConfig;
+  read_positive_int_fields<C>(j, c,
+                              {{"feature_dim", &C::feature_dim},
+                               {"latent_dim", &C::latent_dim},
+                               {"num_heads", &C::num_heads},
+                               {"ff_dim", &C::ff_dim},
+                               {"num_layers", &C::num_layers},
+                               {"embed_dim", &C::embed_dim},
+                               {"max_frames", &C::max_frames}},
+                              where, what);
+  c.dropout = unit_fraction_field(j, "dropout", c.dropout, where, what);
   if (j.contains("temperature")) {
     check_input(j["temperature"].is_number() && j["temperature"] > 0.0, where, "evaluator \"temperature\" must be > 0");
     c.temperature = j["temperature"];

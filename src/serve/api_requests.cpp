@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <nlohmann/json.hpp>
 
@@ -105,8 +106,10 @@ Prompt prompt_from_json(const json& e, const std::string& where, const ServeLimi
   check_input(p.text.find_first_not_of(" \t\r\n") != std::string::npos, where, "empty prompt text");
   check_input(p.text.size() <= limits.max_prompt_chars, where,
               "prompt text longer than " + std::to_string(limits.max_prompt_chars) + " characters");
-  check_input(std::isfinite(p.seconds) && p.seconds > 0 && p.seconds <= kMaxPromptSeconds, where,
-              "\"seconds\" must be a positive number of at most " + std::to_string(int(kMaxPromptSeconds)));
+  char most[32];
+  std::snprintf(most, sizeof most, "%g", limits.max_prompt_seconds);
+  check_input(std::isfinite(p.seconds) && p.seconds > 0 && p.seconds <= limits.max_prompt_seconds, where,
+              std::string("\"seconds\" must be a positive number of at most ") + most + " (this server's limit)");
   return p;
 }
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "sampling/segment_windows.h"
 #include "util/error.h"
 
 namespace pcmdm {
@@ -12,7 +13,10 @@ GeneratedMotion motion_from_canvas(const MotionModel& model, const torch::Tensor
   g.prompts = prompts;
   g.n_frames = n_frames;
   int at = 0;
-  for (int n : n_frames) g.first_frames.push_back(at), at += n;
+  for (int n : n_frames) {
+    g.first_frames.push_back(at), at += n;
+    g.windows.push_back(int(window_lengths(n, model.max_frames).size()));
+  }
   if (at != canvas.size(0)) fail_internal("motion_from_canvas: segments do not cover the canvas");
   static_cast<DecodedMotion&>(g) = decode_canvas(model, canvas);
   return g;
@@ -32,6 +36,8 @@ nlohmann::json motion_json(const GeneratedMotion& g) {
                              {"seconds", g.prompts[i].seconds},
                              {"first_frame", g.first_frames[i]},
                              {"n_frames", g.n_frames[i]}});
+  for (size_t i = 0; i < g.windows.size() && i < g.prompts.size(); ++i)
+    j["segments"][i]["windows"] = g.windows[i];      // windows of the trained length it took
   if (!g.notices.empty()) j["notices"] = g.notices;  // how everyday words were read
   nlohmann::json frames = nlohmann::json::array();
   for (int t = 0; t < T; ++t) {

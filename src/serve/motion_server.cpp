@@ -170,6 +170,7 @@ struct MotionServer::Impl {
                    {"max_prompt_chars", l.max_prompt_chars},
                    {"max_prompts_per_request", l.max_prompts_per_request},
                    {"max_segments_per_session", l.max_segments_per_session},
+                   {"max_prompt_seconds", l.max_prompt_seconds},
                    {"max_sessions", l.max_sessions},
                    {"session_idle_seconds", l.session_idle_seconds},
                    {"max_running_jobs", l.max_running_jobs},
@@ -184,10 +185,8 @@ struct MotionServer::Impl {
   // POST /api/generate: the whole stream at once, with any of the four samplers.
   void generate(const httplib::Request& req, httplib::Response& res) {
     GenerateRequest r = parse_generate_request(req.body, options.limits, random_seed(), sampler_catalogue());
-    std::vector<SegmentPlan> plan;
-    for (size_t i = 0; i < r.prompts.size(); ++i)
-      plan.push_back({torch::Tensor(), frames_for(model, r.prompts[i], int(i))});
-    read_prompt_words(model, r.prompts, r.options.strict_words);  // unreadable words: 400 before queueing
+    const std::vector<SegmentPlan> plan = stream_plan(model, r.prompts);  // long prompts: several windows
+    read_prompt_words(model, r.prompts, r.options.strict_words);          // unreadable words: 400 before queueing
     check_plan(r.options.sampler, plan, r.options.sampler_options, model.config.max_frames);
     auto ticket = admit();
     wait_turn(*ticket);

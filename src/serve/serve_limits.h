@@ -10,6 +10,7 @@ struct ServeLimits {
   size_t max_prompt_chars = 300;
   int max_prompts_per_request = 16;  // POST /api/generate
   int max_segments_per_session = 64;
+  double max_prompt_seconds = 600;      // one prompt; longer than the trained length = several windows
   int max_sessions = 64;                // 429 beyond (after expiring idle ones)
   double session_idle_seconds = 1800;   // a session untouched this long is dropped
   int max_running_jobs = 1;             // generations at once: they share the same cores

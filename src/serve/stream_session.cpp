@@ -6,6 +6,7 @@
 
 #include "io/bvh.h"
 #include "sampling/guided_denoiser.h"
+#include "sampling/segment_windows.h"
 #include "serve/http_error.h"
 #include "motion/up_axis.h"
 #include "serve/motion_document.h"
@@ -68,18 +69,22 @@ int StreamSession::check_append(const MotionModel& model, const Prompt& prompt, 
   if (index >= limits.max_segments_per_session)
     throw HttpError(
         409, "session " + id_ + " already has " + std::to_string(index) + " segments, the most one session may have");
-  const int n = frames_for(model, prompt, index);
+  const int n = stream_frames_for(model, prompt, index);
   check_words(model, prompt.text);
-  if (index == 0) return n;
+  const std::vector<int> windows = window_lengths(n, model.max_frames);
   const int k = settings_.inpaint_frames, r = settings_.revise_frames;
-  const int window = k + r + n;
-  check_input(window <= model.config.max_frames, "prompt " + std::to_string(index + 1),
-              std::to_string(n) + " frames plus " + std::to_string(k + r) +
-                  " inpainted and revised frames is longer than the model supports (" +
-                  std::to_string(model.config.max_frames) + " frames)");
-  check_input(n_frames_.back() >= k + r, "prompt " + std::to_string(index + 1),
-              "the previous segment (" + std::to_string(n_frames_.back()) + " frames) is shorter than the " +
-                  std::to_string(k + r) + " inpainted and revised frames");
+  const std::string where = "prompt " + std::to_string(index + 1);
+  for (size_t w = 0; w < windows.size(); ++w) {
+    if (index == 0 && w == 0) continue;  // the first window of a session continues nothing
+    check_input(k + r + windows[w] <= model.config.max_frames, where,
+                std::to_string(windows[w]) + " frames plus " + std::to_string(k + r) +
+                    " inpainted and revised frames is longer than the model supports (" +
+                    std::to_string(model.config.max_frames) + " frames)");
+    const int before = w > 0 ? windows[w - 1] : window_lengths(n_frames_.back(), model.max_frames).back();
+    check_input(before >= k + r, where,
+                "the previous segment (" + std::to_string(before) + " frames) is shorter than the " +
+                    std::to_string(k + r) + " inpainted and revised frames");
+  }
   return n;
 }
 
@@ -92,23 +97,34 @@ int StreamSession::append(MotionModel& model, const Prompt& prompt, const std::f
     canvas = canvas_;
     index = int(prompts_.size());
   }
-  const int n = frames_for(model, prompt, index);
+  const int n = stream_frames_for(model, prompt, index);
   const torch::Tensor text_emb = model.text_encoder->encode({prompt.text})[0];  // once per prompt
   GuidedDenoiser denoiser(model.denoiser, diffusion_, settings_.guidance_scale);
-  ContinuationOptions options;
-  options.use_past = settings_.sampler != "independent";
-  options.inpaint_frames = index == 0 ? 0 : settings_.inpaint_frames;
-  options.revise_frames = index == 0 ? 0 : settings_.revise_frames;
+  // A prompt longer than the trained length: consecutive windows of the same text, each continued
+  // from the canvas exactly as a new prompt would be (segment_windows.h).
+  const std::vector<int> windows = window_lengths(n, model.max_frames);
   int done = 0;
-  const int total = reverse_->num_steps();
-  Continuation c = continue_canvas(denoiser, *reverse_, canvas, text_emb, n, options, noise_, [&] {
-    if (on_step) on_step(++done, total);
-  });
-  SegmentJoin join;
-  join.inpainted_frames = options.inpaint_frames;
-  join.revised_frames = options.revise_frames;
-  if (c.known_frames.defined())
-    join.max_abs_difference = (c.inpainted_prefix - c.known_frames).abs().max().item<double>();
+  const int total = reverse_->num_steps() * int(windows.size());
+  SegmentJoin join;  // the join with the previous prompt: its first window's
+  int first_changed_frame = 0;
+  for (size_t w = 0; w < windows.size(); ++w) {
+    const bool first_of_session = index == 0 && w == 0;
+    ContinuationOptions options;
+    options.use_past = settings_.sampler != "independent";
+    options.inpaint_frames = first_of_session ? 0 : settings_.inpaint_frames;
+    options.revise_frames = first_of_session ? 0 : settings_.revise_frames;
+    Continuation c = continue_canvas(denoiser, *reverse_, canvas, text_emb, windows[w], options, noise_, [&] {
+      if (on_step) on_step(++done, total);
+    });
+    if (w == 0) {
+      first_changed_frame = c.first_changed_frame;
+      join.inpainted_frames = options.inpaint_frames;
+      join.revised_frames = options.revise_frames;
+      if (c.known_frames.defined())
+        join.max_abs_difference = (c.inpainted_prefix - c.known_frames).abs().max().item<double>();
+    }
+    canvas = c.canvas;
+  }
 
   std::vector<Prompt> prompts;
   std::vector<int> n_frames;
@@ -118,14 +134,14 @@ int StreamSession::append(MotionModel& model, const Prompt& prompt, const std::f
   }
   prompts.push_back(prompt);
   n_frames.push_back(n);
-  GeneratedMotion motion = motion_from_canvas(model, c.canvas, prompts, n_frames);
+  GeneratedMotion motion = motion_from_canvas(model, canvas, prompts, n_frames);
   std::lock_guard<std::mutex> lock(mutex_);
-  canvas_ = c.canvas;
+  canvas_ = canvas;
   prompts_ = std::move(prompts);
   n_frames_ = std::move(n_frames);
   joins_.push_back(join);
   motion_ = std::move(motion);
-  return c.first_changed_frame;
+  return first_changed_frame;
 }
 
 nlohmann::json StreamSession::document(int from_frame) const {

@@ -5,18 +5,12 @@
 #include "text/safetensors_torch.h"
 #include "text/sinusoidal_positions.h"
 #include "util/error.h"
+#include "util/json_fields.h"
 
 namespace pcmdm {
 namespace {
 
 constexpr const char* kMetadataKey = "pcmdm.text_encoder";
-
-int positive_int(const nlohmann::json& j, const char* key, int fallback, const std::string& where) {
-  if (!j.contains(key)) return fallback;
-  check_input(j[key].is_number_integer() && j[key].get<int64_t>() > 0, where,
-              std::string("text encoder \"") + key + "\" must be a positive integer");
-  return j[key].get<int>();
-}
 
 }  // namespace
 
@@ -28,16 +22,16 @@ nlohmann::json BuiltinTextEncoderConfig::to_json() const {
 BuiltinTextEncoderConfig BuiltinTextEncoderConfig::from_json(const nlohmann::json& j, const std::string& where) {
   check_input(j.is_object(), where, "text encoder config must be a JSON object");
   BuiltinTextEncoderConfig c;
-  c.word_dim = positive_int(j, "word_dim", c.word_dim, where);
-  c.num_layers = positive_int(j, "num_layers", c.num_layers, where);
-  c.num_heads = positive_int(j, "num_heads", c.num_heads, where);
-  c.ff_dim = positive_int(j, "ff_dim", c.ff_dim, where);
-  c.dim = positive_int(j, "dim", c.dim, where);
-  if (j.contains("dropout")) {
-    check_input(j["dropout"].is_number() && j["dropout"].get<double>() >= 0 && j["dropout"].get<double>() < 1, where,
-                "text encoder \"dropout\" must be a number in [0, 1)");
-    c.dropout = j["dropout"].get<double>();
-  }
+  const std::string what = "text encoder";
+  using C = BuiltinTextEncoderConfig;
+  read_positive_int_fields<C>(j, c,
+                              {{"word_dim", &C::word_dim},
+                               {"num_layers", &C::num_layers},
+                               {"num_heads", &C::num_heads},
+                               {"ff_dim", &C::ff_dim},
+                               {"dim", &C::dim}},
+                              where, what);
+  c.dropout = unit_fraction_field(j, "dropout", c.dropout, where, what);
   check_input(c.word_dim % 2 == 0, where, "text encoder \"word_dim\" must be even (sinusoidal positions)");
   check_input(c.word_dim % c.num_heads == 0, where,
               "text encoder \"word_dim\" " + std::to_string(c.word_dim) + " is not divisible by \"num_heads\" " +

@@ -95,10 +95,10 @@ TEST(DatasetFile, SaveThenLoadGivesTheSameDataset) {
 TEST(DatasetFile, SummaryCountsPerSplit) {
   const Dataset ds = tiny_dataset();
   const DatasetSummary s = summarise(ds);
-  EXPECT_EQ(s.per_split[int(Split::Train)].clips, 2);
-  EXPECT_EQ(s.per_split[int(Split::Train)].clip_frames, 4);
-  EXPECT_EQ(s.per_split[int(Split::Val)].pairs, 1);
-  EXPECT_EQ(s.total.source_frames, 52);
+  EXPECT_EQ(s.per_split[int(Split::Train)].clips.count, 2);
+  EXPECT_EQ(s.per_split[int(Split::Train)].clips.frames, 4);
+  EXPECT_EQ(s.per_split[int(Split::Val)].pairs.count, 1);
+  EXPECT_EQ(s.total.sources.frames, 52);
   EXPECT_EQ(s.vocabulary, 5);
   EXPECT_EQ(text_vocabulary(ds), (std::vector<std::string>{"a", "forward", "person", "walk", "walks"}));
   EXPECT_NE(format_summary(ds).find("train"), std::string::npos);

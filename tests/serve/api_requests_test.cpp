@@ -26,15 +26,20 @@ TEST(ApiRequests, GenerateRequestTakesEveryField) {
 // Size limits: "seconds" is bounded before any model sees it (1e308 s would otherwise reach the
 // frame count arithmetic).
 TEST(ApiRequests, HugeSecondsAreRefused) {
+  ServeLimits hour;
+  hour.max_prompt_seconds = 3600;
   for (const char* body : {R"({"text": "walk", "seconds": 1e308})", R"({"text": "walk", "seconds": 3601})"}) {
     try {
-      parse_prompt_request(body, ServeLimits{});
+      parse_prompt_request(body, hour);
       ADD_FAILURE() << body;
     } catch (const Error& e) {
       EXPECT_EQ(e.kind(), ErrorKind::BadInput);
       EXPECT_NE(std::string(e.what()).find("at most 3600"), std::string::npos) << e.what();
     }
   }
+  EXPECT_EQ(parse_prompt_request(R"({"text": "walk", "seconds": 3600})", hour).seconds, 3600);
+  EXPECT_THROW(parse_prompt_request(R"({"text": "walk", "seconds": 601})", ServeLimits{}), Error);  // default 600
+  EXPECT_EQ(parse_prompt_request(R"({"text": "walk", "seconds": 20})", ServeLimits{}).seconds, 20);
 }
 
 }  // namespace

@@ -87,6 +87,24 @@ TEST(ServeGenerate, EqualsGenerateStreamForTheSameSeed) {
   EXPECT_LT(max_difference(flat_joints(r.json), g.joints), 5.1e-5);  // the reply rounds to 0.1 mm
 }
 
+TEST(ServeGenerate, ALongPromptIsGeneratedAsWindowsOfItsText) {
+  LiveServer s;
+  const json prompts =
+      json::array({{{"text", "walk forward"}, {"seconds", 5.0}}, {{"text", "turn left"}, {"seconds", 0.8}}});
+  Reply r = s.post("/api/generate", json{{"prompts", prompts}, {"sampler", "compositional"}, {"seed", 3}});
+  ASSERT_EQ(r.status, 200) << r.text;
+  EXPECT_EQ(r.json["n_frames"], 150 + 24);
+  ASSERT_EQ(r.json["segments"].size(), 2u);
+  EXPECT_EQ(r.json["segments"][0]["windows"], 3);
+  EXPECT_EQ(r.json["segments"][1]["first_frame"], 150);
+  GenerationOptions o;
+  o.sampler = "compositional";
+  o.steps = 5;
+  o.seed = 3;
+  GeneratedMotion g = generate_stream(loaded_tiny_model(), {{"walk forward", 5.0}, {"turn left", 0.8}}, o);
+  EXPECT_LT(max_difference(flat_joints(r.json), g.joints), 5.1e-5);
+}
+
 TEST(ServeGenerate, BvhFormatIsAnAttachmentWithOneLinePerFrame) {
   LiveServer s;
   Reply r = s.post("/api/generate", json{{"prompts", two_prompts()}, {"format", "bvh"}, {"seed", 1}});
@@ -138,6 +156,30 @@ TEST(ServeSession, TwoAppendsContinueTheMotionAndEqualTheInpaintingSampler) {
   o.seed = 9;
   GeneratedMotion g = generate_stream(loaded_tiny_model(), {{"walk forward", 1.0}, {"turn left", 0.8}}, o);
   EXPECT_LT(max_difference(flat_joints(whole.json), g.joints), 1e-4);
+}
+
+// A prompt longer than the trained 2 s: windows of the same text, continued one after the other as
+// separate prompts are, so the session equals the inpainting sampler over the same long prompt.
+TEST(ServeSession, ALongPromptIsSeveralWindowsAndEqualsTheInpaintingSampler) {
+  LiveServer s;
+  const std::string id = s.new_session({{"seed", 9}, {"steps", 4}});
+  Reply first = s.post("/api/sessions/" + id + "/prompts", json{{"text", "walk forward"}, {"seconds", 5.0}});
+  ASSERT_EQ(first.status, 200) << first.text;
+  EXPECT_EQ(first.json["n_frames"], 150);
+  ASSERT_EQ(first.json["segments"].size(), 1u);  // one entry per prompt
+  EXPECT_EQ(first.json["segments"][0]["windows"], 3);
+  Reply second = s.post("/api/sessions/" + id + "/prompts", json{{"text", "turn left"}, {"seconds", 0.8}});
+  ASSERT_EQ(second.status, 200) << second.text;
+  EXPECT_EQ(second.json["n_frames"], 174);
+  EXPECT_EQ(second.json["segments"][1]["windows"], 1);
+  EXPECT_EQ(second.json["segments"][1]["join"]["max_abs_difference"], 0.0);
+
+  GenerationOptions o;
+  o.sampler = "inpainting";
+  o.steps = 4;
+  o.seed = 9;
+  GeneratedMotion g = generate_stream(loaded_tiny_model(), {{"walk forward", 5.0}, {"turn left", 0.8}}, o);
+  EXPECT_LT(max_difference(flat_joints(s.get("/api/sessions/" + id).json), g.joints), 1e-4);
 }
 
 TEST(ServeSession, RevisingChangesOnlyTheLastFramesOfThePreviousSegment) {
@@ -215,6 +257,7 @@ TEST(ServeModel, DescribesLengthsVocabularyAndLimits) {
   const auto words = r.json["vocabulary"].get<std::vector<std::string>>();
   EXPECT_NE(std::find(words.begin(), words.end(), "walk"), words.end());
   EXPECT_EQ(r.json["limits"]["max_segments_per_session"], 3);
+  EXPECT_EQ(r.json["limits"]["max_prompt_seconds"], 600.0);
 }
 
 TEST(ServeViewer, ServesTheBuiltPageAtTheRoot) {

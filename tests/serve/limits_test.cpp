@@ -77,8 +77,10 @@ TEST_F(ServeLimitsTest, PromptsTheModelCannotTakeAre400) {
   // strict_words: the closed vocabulary itself (without it, WordNet reads everyday words).
   expect_error(s.post("/api/generate", json{{"prompts", one_prompt("walk backwards quickly")}, {"strict_words", true}}),
                400, "backwards");
-  expect_error(s.post("/api/generate", json{{"prompts", one_prompt("walk forward", 10)}}), 400,
-               "outside what the model was trained for (0.50 to 2.00 s)");
+  expect_error(s.post("/api/generate", json{{"prompts", one_prompt("walk forward", 601)}}), 400,
+               "at most 600 (this server's limit)");
+  expect_error(s.post("/api/generate", json{{"prompts", one_prompt("walk forward", 0.2)}}), 400,
+               "outside what the model can generate (0.50 to 3600 s)");
   expect_error(s.post("/api/generate", json{{"prompts", one_prompt("walk forward", 0)}}), 400, "positive");
   expect_error(s.post("/api/generate", json{{"prompts", one_prompt("   ")}}), 400, "empty prompt");
   expect_error(s.post("/api/generate", json{{"prompts", one_prompt(std::string(301, 'a'))}}), 400,
@@ -102,7 +104,8 @@ TEST_F(ServeLimitsTest, SessionPromptsAreCheckedBeforeAnyWork) {
   const std::string id = s.new_session();
   const std::string path = "/api/sessions/" + id + "/prompts";
   expect_error(s.post(path, json{{"text", "sneeze"}, {"seconds", 1}}), 400, "sneeze");  // nothing it can do
-  expect_error(s.post(path, json{{"text", "jump"}, {"seconds", 3}}), 400, "outside what the model was trained for");
+  expect_error(s.post(path, json{{"text", "jump"}, {"seconds", 601}}), 400, "at most 600");
+  expect_error(s.post(path, json{{"text", "jump"}, {"seconds", 0.1}}), 400, "outside what the model can generate");
   expect_error(s.post(path, json{{"text", "jump"}, {"seconds", 1}, {"speed", 2}}), 400, "unknown field \"speed\"");
   expect_error(s.post(path, std::string("not json")), 400, "not valid JSON");
   Reply r = s.get("/api/sessions/" + id);

@@ -159,10 +159,11 @@ function download(name, text, type) {
 function describeModel(m) {
   const arch = m.architecture === 'pcmdm' ? `PCMDM (past ${m.past_frames} frames)` : 'MDM';
   $('model-info').textContent =
-    `${arch} · ${m.n_joints} joints · ${m.fps} fps · segments ${m.min_seconds.toFixed(1)}–${m.max_seconds.toFixed(1)} s`;
+    `${arch} · ${m.n_joints} joints · ${m.fps} fps · trained on ${m.min_seconds.toFixed(1)}–${m.max_seconds.toFixed(1)} s ` +
+    `segments; longer prompts (up to ${m.limits.max_prompt_seconds} s) play as several windows`;
   const seconds = $('prompt-seconds');
   seconds.min = m.min_seconds.toFixed(2);
-  seconds.max = m.max_seconds.toFixed(2);
+  seconds.max = String(m.limits.max_prompt_seconds);
   seconds.value = Math.min(2, m.max_seconds).toFixed(1);
   $('setting-steps').value = m.limits.default_steps;
   $('setting-steps').max = m.limits.max_steps;

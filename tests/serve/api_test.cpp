@@ -38,6 +38,16 @@ double max_difference(const std::vector<double>& a, const std::vector<float>& b)
   return m;
 }
 
+// What `generate_stream` gives for the same prompts and settings without the server.
+GeneratedMotion generate_locally(const std::string& sampler, int steps, uint64_t seed,
+                                 const std::vector<Prompt>& prompts) {
+  GenerationOptions o;
+  o.sampler = sampler;
+  o.steps = steps;
+  o.seed = seed;
+  return generate_stream(loaded_tiny_model(), prompts, o);
+}
+
 TEST(ServeGenerate, ReturnsTheWholeStreamAsJointsPerFrame) {
   LiveServer s;
   Reply r = s.post("/api/generate", json{{"prompts", two_prompts()}, {"sampler", "compositional"}, {"seed", 1}});
@@ -79,11 +89,7 @@ TEST(ServeGenerate, EqualsGenerateStreamForTheSameSeed) {
   Reply r = s.post("/api/generate",
                    json{{"prompts", two_prompts()}, {"sampler", "autoregressive"}, {"seed", 11}, {"steps", 4}});
   ASSERT_EQ(r.status, 200) << r.text;
-  GenerationOptions o;
-  o.sampler = "autoregressive";
-  o.steps = 4;
-  o.seed = 11;
-  GeneratedMotion g = generate_stream(loaded_tiny_model(), {{"walk forward", 1.0}, {"turn left", 0.8}}, o);
+  const GeneratedMotion g = generate_locally("autoregressive", 4, 11, {{"walk forward", 1.0}, {"turn left", 0.8}});
   EXPECT_LT(max_difference(flat_joints(r.json), g.joints), 5.1e-5);  // the reply rounds to 0.1 mm
 }
 
@@ -97,11 +103,7 @@ TEST(ServeGenerate, ALongPromptIsGeneratedAsWindowsOfItsText) {
   ASSERT_EQ(r.json["segments"].size(), 2u);
   EXPECT_EQ(r.json["segments"][0]["windows"], 3);
   EXPECT_EQ(r.json["segments"][1]["first_frame"], 150);
-  GenerationOptions o;
-  o.sampler = "compositional";
-  o.steps = 5;
-  o.seed = 3;
-  GeneratedMotion g = generate_stream(loaded_tiny_model(), {{"walk forward", 5.0}, {"turn left", 0.8}}, o);
+  const GeneratedMotion g = generate_locally("compositional", 5, 3, {{"walk forward", 5.0}, {"turn left", 0.8}});
   EXPECT_LT(max_difference(flat_joints(r.json), g.joints), 5.1e-5);
 }
 
@@ -150,11 +152,7 @@ TEST(ServeSession, TwoAppendsContinueTheMotionAndEqualTheInpaintingSampler) {
   EXPECT_EQ(whole.json["joints"].size(), 54u);
   for (int t = 0; t < 30; ++t) EXPECT_EQ(whole.json["joints"][t], first.json["joints"][t]) << "frame " << t;
 
-  GenerationOptions o;
-  o.sampler = "inpainting";
-  o.steps = 4;
-  o.seed = 9;
-  GeneratedMotion g = generate_stream(loaded_tiny_model(), {{"walk forward", 1.0}, {"turn left", 0.8}}, o);
+  const GeneratedMotion g = generate_locally("inpainting", 4, 9, {{"walk forward", 1.0}, {"turn left", 0.8}});
   EXPECT_LT(max_difference(flat_joints(whole.json), g.joints), 1e-4);
 }
 
@@ -174,11 +172,7 @@ TEST(ServeSession, ALongPromptIsSeveralWindowsAndEqualsTheInpaintingSampler) {
   EXPECT_EQ(second.json["segments"][1]["windows"], 1);
   EXPECT_EQ(second.json["segments"][1]["join"]["max_abs_difference"], 0.0);
 
-  GenerationOptions o;
-  o.sampler = "inpainting";
-  o.steps = 4;
-  o.seed = 9;
-  GeneratedMotion g = generate_stream(loaded_tiny_model(), {{"walk forward", 5.0}, {"turn left", 0.8}}, o);
+  const GeneratedMotion g = generate_locally("inpainting", 4, 9, {{"walk forward", 5.0}, {"turn left", 0.8}});
   EXPECT_LT(max_difference(flat_joints(s.get("/api/sessions/" + id).json), g.joints), 1e-4);
 }
 

@@ -205,14 +205,22 @@ RunConfig apply_config_file(RunConfig base, const nlohmann::json& file, const st
     base.denoiser = DenoiserConfig::from_json(file, where);  // flat DenoiserConfig keys
     return base;
   }
+  // A section's keys override the base's: on --resume, {"train": {"min_lr": 4e-5}} changes only that.
+  auto over = [](const nlohmann::json& base_section, const nlohmann::json& section, const std::string& name) {
+    check_input(section.is_object(), name, "must be a JSON object");
+    nlohmann::json merged = base_section;
+    merged.update(section);
+    return merged;
+  };
   for (const auto& [key, v] : file.items()) {
     if (!key.empty() && key[0] == '_') continue;
+    const std::string name = where + ": " + key;
     if (key == "denoiser")
-      base.denoiser = DenoiserConfig::from_json(v, where + ": denoiser");
+      base.denoiser = DenoiserConfig::from_json(over(base.denoiser.to_json(), v, name), name);
     else if (key == "text_encoder")
-      base.text_encoder = BuiltinTextEncoderConfig::from_json(v, where + ": text_encoder");
+      base.text_encoder = BuiltinTextEncoderConfig::from_json(over(base.text_encoder.to_json(), v, name), name);
     else if (key == "train")
-      base.train = TrainOptions::from_json(v, where + ": train");
+      base.train = TrainOptions::from_json(over(base.train.to_json(), v, name), name);
     else
       fail_input(where, "unknown key \"" + key + "\" (expected denoiser, text_encoder, train)");
   }

@@ -42,6 +42,30 @@ TEST(TrainConfig, NestedConfigSetsEachPart) {
   EXPECT_EQ(c.train.lr, 1e-4);  // untouched default
 }
 
+// On --resume the file is applied over the stored run: a section changes only the keys it names
+// (configs/recipe-anneal.json drops the rate and keeps the moving average, losses and augmentation).
+TEST(TrainConfig, ASectionOverridesOnlyTheKeysItNames) {
+  RunConfig stored;
+  stored.denoiser.latent_dim = 96;
+  stored.train.ema_decay = 0.999;
+  stored.train.lambda_vel = 300;
+  stored.train.lr = 4e-4;
+  const std::string anneal = std::string(PCMDM_SOURCE_DIR) + "/configs/recipe-anneal.json";
+  const RunConfig c = apply_config_file(stored, read_json_file(anneal), anneal);
+  EXPECT_EQ(c.train.ema_decay, 0.999);
+  EXPECT_EQ(c.train.lambda_vel, 300);
+  EXPECT_EQ(c.train.lr, 4e-4);
+  EXPECT_EQ(c.train.lr_schedule, "cosine");
+  EXPECT_EQ(c.train.min_lr, 4e-5);
+  EXPECT_EQ(c.denoiser.latent_dim, 96);
+  EXPECT_EQ(resume_conflict(stored, c), "");  // a schedule change is allowed on resume
+  EXPECT_NEAR(c.train.lr_at(7311), 4e-5, 1e-12);
+  EXPECT_NEAR(c.train.lr_at(9000), 4e-5, 1e-12);
+  const RunConfig d = apply_config_file(stored, {{"denoiser", {{"num_layers", 6}}}}, "c.json");
+  EXPECT_EQ(d.denoiser.latent_dim, 96);
+  EXPECT_EQ(d.denoiser.num_layers, 6);
+}
+
 TEST(TrainConfig, BadConfigsAreNamedClearly) {
   EXPECT_NE(error_of([] {
               apply_config_file(RunConfig{}, {{"latent_dimm", 4}}, "c.json");

@@ -67,10 +67,11 @@ TEST(EverydayUse, InfoPrintsTheModelCard) {
   const std::string printed =
       testing::run_command(pcmdm() + " info --model '" + shipped_model() + "' 2>&1; echo rc=$?");
   ASSERT_NE(printed.find("rc=0"), std::string::npos) << printed;
-  for (const char* line : {"architecture: pcmdm denoiser, latent 128, 4 layers, 4 heads, FF 512, past frames 5",
-                           "text encoder: built-in", "\nactions: bow, call, dance,", "\nstyles: active, angry,",
-                           "trained segments: 15 to 90 frames (0.50 to 3.00 s)", "\nfps: 30",
-                           "skeleton: 21 joints, root Hips", "steps 858", "data_name bandai", "licence: CC BY-NC 4.0"})
+  for (const char* line :
+       {"architecture: pcmdm denoiser, latent 128, 4 layers, 4 heads, FF 512, past frames 5", "text encoder: built-in",
+        "\nactions: bow, call, dance,", "\nstyles: active, angry,",
+        "trained segments: 15 to 90 frames (0.50 to 3.00 s)", "\nfps: 30", "skeleton: 21 joints, root Hips",
+        "samples pairs, steps ", "data_name bandai", "licence: CC BY-NC 4.0"})
     EXPECT_NE(printed.find(line), std::string::npos) << line << "\n" << printed;
   const auto card =
       nlohmann::json::parse(testing::run_command(pcmdm() + " info --json --model '" + shipped_model() + "'"));

@@ -157,15 +157,12 @@ nlohmann::json StreamSession::document(int from_frame) const {
                                 {"revised_frames", joins_[i].revised_frames}};
   }
   j["id"] = id_;
-  GenerationOptions as_generation;  // the same record of settings as POST /api/generate's
-  as_generation.sampler = settings_.sampler;
-  as_generation.steps = settings_.steps;
-  as_generation.ddim = settings_.ddim;
-  as_generation.guidance_scale = settings_.guidance_scale;
-  as_generation.seed = settings_.seed;
-  as_generation.sampler_options.inpaint_frames = settings_.inpaint_frames;
-  j.update(settings_json(as_generation));
-  j.erase("transition_frames");  // sessions do not compose windows
+  j["sampler"] = settings_.sampler;
+  j["steps"] = settings_.steps;
+  j["ddim"] = settings_.ddim;
+  j["guidance"] = settings_.guidance_scale;
+  j["seed"] = settings_.seed;
+  j["inpaint_frames"] = settings_.inpaint_frames;
   j["revise_frames"] = settings_.revise_frames;
   return j;
 }

@@ -30,6 +30,7 @@ pcmdm_fuzz_target(http_request LIBS pcmdm_export
                   SOURCES ${CMAKE_SOURCE_DIR}/src/serve/api_requests.cpp
                           ${CMAKE_SOURCE_DIR}/src/sampling/prompt.cpp
                           ${CMAKE_SOURCE_DIR}/src/sampling/sampler_info.cpp)
+pcmdm_fuzz_target(http_framing SOURCES ${CMAKE_SOURCE_DIR}/src/serve/http_framing.cpp)
 
 # Writes the seed corpus from the project's own writers (valid files to mutate from).
 add_executable(fuzz_make_seeds ${CMAKE_CURRENT_SOURCE_DIR}/make_seeds.cpp

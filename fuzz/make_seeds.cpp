@@ -181,5 +181,15 @@ int main(int argc, char** argv) {
        std::string(1, '\1') + R"({"sampler": "inpainting", "steps": 20, "inpaint_frames": 2, "revise_frames": 4})");
   seed("http_request", "session-empty", std::string(1, '\1'));
   seed("http_request", "prompt", std::string(1, '\2') + R"({"text": "wave right hand", "seconds": 2})");
+  // http_framing: the first byte picks the limits (even: small ones, odd: the server's).
+  const std::string post = "POST /api/generate HTTP/1.1\r\nHost: localhost\r\nContent-Type: application/json\r\n"
+                           "Content-Length: 13\r\n\r\n{\"prompts\":1}";
+  seed("http_framing", "post", "\1" + post);
+  seed("http_framing", "post-small-limits", std::string(1, '\0') + post);
+  seed("http_framing", "get-pipelined",
+       "\1GET /api/model HTTP/1.1\r\nHost: x\r\n\r\nGET /api/health HTTP/1.1\r\n\r\n");
+  seed("http_framing", "expect-continue",
+       "\1POST /api/sessions HTTP/1.1\r\nExpect: 100-continue\r\nContent-Length: 2\r\n\r\n{}");
+  seed("http_framing", "chunked", "\1POST / HTTP/1.1\r\nTransfer-Encoding: chunked\r\n\r\n0\r\n\r\n");
   return 0;
 }

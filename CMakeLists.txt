@@ -165,6 +165,12 @@ target_link_libraries(pcmdm_profile_forward PRIVATE pcmdm_model pcmdm_train)
 pcmdm_use_torch_pch(pcmdm_profile_forward)
 set_target_properties(pcmdm_profile_forward PROPERTIES EXCLUDE_FROM_ALL ON)
 
+# Whether bfloat16 matrix products pay on this CPU (docs/TRAINING.md, "bf16 on the CPU").
+add_executable(pcmdm_bf16_matmul ${CMAKE_SOURCE_DIR}/bench/bf16_matmul.cpp ${CMAKE_SOURCE_DIR}/src/cli/cpu_threads.cpp)
+target_link_libraries(pcmdm_bf16_matmul PRIVATE pcmdm_util ${TORCH_LIBRARIES})
+pcmdm_use_torch_pch(pcmdm_bf16_matmul)
+set_target_properties(pcmdm_bf16_matmul PROPERTIES EXCLUDE_FROM_ALL ON)
+
 # Where a frame-to-frame flicker enters: the sampling trace and the denoiser's temporal frequency
 # response (docs/QUALITY.md).
 add_executable(pcmdm_flicker_probe ${CMAKE_SOURCE_DIR}/bench/flicker_probe.cpp ${CMAKE_SOURCE_DIR}/src/cli/cpu_threads.cpp)

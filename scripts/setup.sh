@@ -11,7 +11,8 @@ optional=()
 want_node=0
 for arg in "$@"; do
   case "$arg" in
-    --with-blender) optional+=(blender) ;;
+    # Blender's glTF importer imports numpy, which Debian's blender package does not pull in.
+    --with-blender) optional+=(blender python3-numpy) ;;
     --with-chromium) optional+=(chromium); want_node=1 ;;
     *) echo "setup.sh: unknown option $arg" >&2; exit 2 ;;
   esac

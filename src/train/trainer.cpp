@@ -477,6 +477,9 @@ TrainResult Trainer::run(const TrainCallbacks& callbacks) {
     }
     if (step % config_.train.save_every == 0 || step == total) save();
   }
+  // A resume with no steps left (e.g. --steps equal to the checkpoint's) still leaves the model
+  // folder of that checkpoint: the way to sample from any committed resume state.
+  if (progress_.step == first_step && result.status == TrainResult::Status::Finished) save_model();
   result.step = progress_.step;
   result.recent_loss = mean_of_last(log_, std::min<size_t>(session_records, 100));
   if (result.status == TrainResult::Status::Finished)
@@ -491,6 +494,11 @@ void Trainer::save() {
       make_checkpoint(*denoiser_, *text_, *optimizer_, progress_, config_, mean_, std_,
                       ema_denoiser_ ? ema_denoiser_.get() : nullptr, ema_text_ ? ema_text_.get() : nullptr),
       progress_.step, config_.train.keep_checkpoints);
+  save_model();
+}
+
+void Trainer::save_model() {
+  if (!writes_files()) return;
   MotionModel model;
   model.config = config_.denoiser;
   // The moving average samples better than the live weights; it is what a run ships.

@@ -83,6 +83,7 @@ class Trainer {
   BuiltinTextEncoderImpl& text_encoder() { return *text_; }
   AdamW& optimizer() { return *optimizer_; }
   void save();  // a checkpoint at the current step, the model folder, loss.csv and loss.png
+  void save_model();  // the model folder (the moving average when there is one), loss.png, val.png
   // The validation measures (val.csv) on the fixed validation set; empty without a val split.
   ValidationRecord validate();
   bool has_ema() const { return bool(ema_denoiser_); }

@@ -101,6 +101,28 @@ TEST(Trainer, KeepsTheNewestTwoCheckpointsAndAModelThatLoads) {
   fs::remove_all(dir);
 }
 
+// A committed resume state holds only the checkpoint: resuming it with no steps left must still
+// write the model folder that `generate` and `eval` read, with the checkpoint's step.
+TEST(Trainer, ResumingWithNoStepsLeftWritesTheCheckpointsModel) {
+  const Dataset data = synthetic_dataset(2, 2);
+  const std::string dir = fresh_dir("export");
+  {
+    Trainer t(data, config_for(data, 4, 2), dir, torch::kCPU);
+    t.start();
+    t.run();
+  }
+  fs::remove(dir + "/model.json");
+  fs::remove(dir + "/model.safetensors");
+  Trainer again(data, config_for(data, 4, 2), dir, torch::kCPU);
+  again.resume();
+  ASSERT_EQ(again.run().status, TrainResult::Status::Finished);
+  EXPECT_EQ(again.step(), 4);
+  EXPECT_EQ(list_checkpoints(dir).size(), 2u);
+  MotionModel model = MotionModel::load(dir, torch::kCPU);
+  EXPECT_EQ(model.provenance.at("step"), 4);
+  fs::remove_all(dir);
+}
+
 // Runs 4 steps saving every 2, damages the newest checkpoint with `damage`, and resumes.
 void expect_fallback_to_step_2(const std::string& tag, const std::function<void(const std::string&)>& damage,
                                const std::string& expected_message) {

@@ -238,8 +238,10 @@ std::string resume_conflict(const RunConfig& stored, const RunConfig& resumed) {
     return what + " differs";
   };
   nlohmann::json a = stored.train.to_json(), b = resumed.train.to_json();
+  // The schedule and the loss's weights may change: neither shapes the checkpoint's state nor the data
+  // order, so a resumed run with new weights is a fine-tuning branch of the stored one.
   for (const char* free_key : {"steps", "save_every", "keep_checkpoints", "val_every", "warmup_steps", "lr_schedule",
-                               "lr_decay_steps", "min_lr"}) {
+                               "lr_decay_steps", "min_lr", "min_snr_gamma", "lambda_pos", "lambda_vel", "lambda_fc"}) {
     a.erase(free_key);
     b.erase(free_key);
   }

@@ -77,8 +77,9 @@ struct RunConfig {
 RunConfig apply_config_file(RunConfig base, const nlohmann::json& file, const std::string& where);
 
 // The fields of two configs that must agree for `resumed` to continue `stored`; "" when they do,
-// else a sentence naming the first difference. steps, save_every, keep_checkpoints, val_every and the
-// learning-rate schedule (warmup_steps, lr_schedule, lr_decay_steps, min_lr) may change.
+// else a sentence naming the first difference. steps, save_every, keep_checkpoints, val_every, the
+// learning-rate schedule (warmup_steps, lr_schedule, lr_decay_steps, min_lr) and the loss's weights
+// (min_snr_gamma, lambda_pos, lambda_vel, lambda_fc: a fine-tuning branch) may change.
 std::string resume_conflict(const RunConfig& stored, const RunConfig& resumed);
 
 }  // namespace pcmdm

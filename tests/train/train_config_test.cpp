@@ -59,6 +59,13 @@ TEST(TrainConfig, ASectionOverridesOnlyTheKeysItNames) {
   EXPECT_EQ(c.train.min_lr, 4e-5);
   EXPECT_EQ(c.denoiser.latent_dim, 96);
   EXPECT_EQ(resume_conflict(stored, c), "");  // a schedule change is allowed on resume
+  RunConfig reweighted = stored;  // so is a change of the loss's weights (a fine-tuning branch)
+  reweighted.train.min_snr_gamma = 5;
+  reweighted.train.lambda_fc = 600;
+  EXPECT_EQ(resume_conflict(stored, reweighted), "");
+  RunConfig resampled = stored;  // but not of what is drawn each step
+  resampled.train.history_swap_prob = 0.5;
+  EXPECT_NE(resume_conflict(stored, resampled).find("history_swap_prob"), std::string::npos);
   EXPECT_NEAR(c.train.lr_at(7311), 4e-5, 1e-12);
   EXPECT_NEAR(c.train.lr_at(9000), 4e-5, 1e-12);
   const RunConfig d = apply_config_file(stored, {{"denoiser", {{"num_layers", 6}}}}, "c.json");

@@ -152,9 +152,9 @@ std::string describe(const RunConfig& c) {
   const TrainOptions& t = c.train;
   char extra[256];
   std::snprintf(extra, sizeof extra,
-                "; ema %g, warm-up %lld, %s lr, geometric %g/%g/%g, min-SNR %g, history swap/drop %g/%g", t.ema_decay,
-                static_cast<long long>(t.warmup_steps), t.lr_schedule.c_str(), t.lambda_pos, t.lambda_vel, t.lambda_fc,
-                t.min_snr_gamma, t.history_swap_prob, t.history_drop_prob);
+                "; ema %g, warm-up %lld, %s lr, geometric %g/%g/%g, min-SNR %g, history swap/drop %g/%g, text balance %g",
+                t.ema_decay, static_cast<long long>(t.warmup_steps), t.lr_schedule.c_str(), t.lambda_pos, t.lambda_vel,
+                t.lambda_fc, t.min_snr_gamma, t.history_swap_prob, t.history_drop_prob, t.balance_texts);
   return out + extra;
 }
 

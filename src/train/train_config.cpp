@@ -58,6 +58,7 @@ nlohmann::json TrainOptions::to_json() const {
           {"min_snr_gamma", min_snr_gamma},
           {"history_swap_prob", history_swap_prob},
           {"history_drop_prob", history_drop_prob},
+          {"balance_texts", balance_texts},
           {"val_every", val_every}};
 }
 
@@ -141,6 +142,8 @@ TrainOptions TrainOptions::from_json(const nlohmann::json& j, const std::string&
       o.history_swap_prob = json_number(v, where, key);
     else if (key == "history_drop_prob")
       o.history_drop_prob = json_number(v, where, key);
+    else if (key == "balance_texts")
+      o.balance_texts = json_number(v, where, key);
     else if (key == "val_every")
       o.val_every = json_int(v, where, key);
     else
@@ -173,6 +176,8 @@ void TrainOptions::validate(const std::string& where) const {
   check_input(std::isfinite(min_snr_gamma) && min_snr_gamma >= 0, where, "min_snr_gamma must be >= 0 (0 = off)");
   check_input(history_swap_prob >= 0 && history_drop_prob >= 0 && history_swap_prob + history_drop_prob <= 1, where,
               "history_swap_prob and history_drop_prob must be >= 0 and sum to at most 1");
+  check_input(std::isfinite(balance_texts) && balance_texts >= 0 && balance_texts <= 1, where,
+              "balance_texts must be in [0, 1] (0 = off)");
   check_input(val_every >= 0, where, "val_every must be >= 0 (0 = off)");
 }
 
@@ -238,10 +243,12 @@ std::string resume_conflict(const RunConfig& stored, const RunConfig& resumed) {
     return what + " differs";
   };
   nlohmann::json a = stored.train.to_json(), b = resumed.train.to_json();
-  // The schedule and the loss's weights may change: neither shapes the checkpoint's state nor the data
-  // order, so a resumed run with new weights is a fine-tuning branch of the stored one.
+  // The schedule, the loss's weights and the text balance may change: none shapes the checkpoint's
+  // state, and the data order is a function of (seed, step, balance), so a resumed run with new values
+  // is an exact fine-tuning branch of the stored one.
   for (const char* free_key : {"steps", "save_every", "keep_checkpoints", "val_every", "warmup_steps", "lr_schedule",
-                               "lr_decay_steps", "min_lr", "min_snr_gamma", "lambda_pos", "lambda_vel", "lambda_fc"}) {
+                               "lr_decay_steps", "min_lr", "min_snr_gamma", "lambda_pos", "lambda_vel", "lambda_fc",
+                               "balance_texts"}) {
     a.erase(free_key);
     b.erase(free_key);
   }

@@ -114,6 +114,7 @@ Trainer::Trainer(const Dataset& dataset, RunConfig config, std::string run_dir, 
       diffusion_(GaussianDiffusion::cosine(config_.train.num_timesteps, config_.train.num_timesteps, device)),
       training_set_(dataset, config_.train.samples, config_.train.seed),
       rng_(config_.train.seed) {
+  training_set_.balance_texts(config_.train.balance_texts);
   check_input(config_.denoiser.feature_dim == dataset.dim, "training config",
               "feature_dim does not match the data (" + std::to_string(dataset.dim) + ")");
   check_input(config_.train.samples == SampleSource::Clips ||

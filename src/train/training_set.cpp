@@ -1,7 +1,9 @@
 #include "train/training_set.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
+#include <map>
 
 #include "util/error.h"
 
@@ -47,14 +49,29 @@ TrainingSet::TrainingSet(const Dataset& dataset, SampleSource source, uint64_t s
       check_input(!seg.texts.empty(), "dataset " + dataset.name, "a training segment has no text");
       min_segment_frames_ = std::min(min_segment_frames_, seg.n_frames);
     }
+  balance_texts(0.0);
+}
+
+void TrainingSet::balance_texts(double alpha) {
+  check_input(alpha >= 0.0 && alpha <= 1.0, "balance_texts", "must be in [0, 1], got " + std::to_string(alpha));
+  std::map<std::string, int64_t> count;
+  for (const Item& item : items_) ++count[item.segments[0].texts[0]];
+  int64_t most = 0;
+  for (const auto& [text, n] : count) most = std::max(most, n);
+  pool_.clear();
+  for (int64_t i = 0; i < size(); ++i) {
+    const double share = double(most) / double(count[items_[size_t(i)].segments[0].texts[0]]);
+    const int64_t repeats = std::max<int64_t>(1, std::llround(std::pow(share, alpha)));
+    pool_.insert(pool_.end(), size_t(repeats), i);
+  }
+  cached_epoch_ = -1;
 }
 
 int64_t TrainingSet::item_at(int64_t k) {
-  const int64_t n = size(), epoch = k / n;
+  const int64_t n = epoch_size(), epoch = k / n;
   if (epoch != cached_epoch_) {  // Fisher-Yates with a generator owned by (seed, epoch)
     TrainRng rng(seed_ ^ (0x5851f42d4c957f2dULL * uint64_t(epoch + 1)));
-    order_.resize(size_t(n));
-    for (int64_t i = 0; i < n; ++i) order_[size_t(i)] = i;
+    order_ = pool_;
     for (int64_t i = n - 1; i > 0; --i) std::swap(order_[size_t(i)], order_[rng.below(uint64_t(i + 1))]);
     cached_epoch_ = epoch;
   }

@@ -49,6 +49,11 @@ class TrainingSet {
   TrainingSet(const Dataset& dataset, SampleSource source, uint64_t seed, Split split = Split::Train);
 
   int64_t size() const { return int64_t(items_.size()); }
+  // Rare instructions drawn more often: each epoch lists a sample r times, r = round((n_max / n)^alpha)
+  // (at least 1), where n is how many samples share its first segment's canonical text and n_max the
+  // most any text has. alpha 0 (the default) is one of each; 1 gives every text about the same share.
+  void balance_texts(double alpha);
+  int64_t epoch_size() const { return int64_t(pool_.size()); }
   int dim() const { return dim_; }
   int min_segment_frames() const { return min_segment_frames_; }
 
@@ -75,6 +80,7 @@ class TrainingSet {
   int min_segment_frames_ = 0;
   uint64_t seed_ = 0;
   int64_t cached_epoch_ = -1;
+  std::vector<int64_t> pool_;   // one epoch's samples before shuffling (indices into items_, repeated)
   std::vector<int64_t> order_;
 
   SegmentBatch pad(const std::vector<const Item*>& rows, const std::vector<size_t>& phrasings, int segment) const;

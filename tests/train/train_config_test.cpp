@@ -62,6 +62,7 @@ TEST(TrainConfig, ASectionOverridesOnlyTheKeysItNames) {
   RunConfig reweighted = stored;  // so is a change of the loss's weights (a fine-tuning branch)
   reweighted.train.min_snr_gamma = 5;
   reweighted.train.lambda_fc = 600;
+  reweighted.train.balance_texts = 0.5;
   EXPECT_EQ(resume_conflict(stored, reweighted), "");
   RunConfig resampled = stored;  // but not of what is drawn each step
   resampled.train.history_swap_prob = 0.5;

@@ -28,6 +28,35 @@ TEST(TrainingSet, EveryEpochVisitsEverySampleOnce) {
   for (int k = 0; k < 9; ++k) EXPECT_EQ(again.item_at(9 + k), e1[size_t(k)]);  // a function of (seed, k)
 }
 
+TEST(TrainingSet, BalancingDrawsRareTextsMoreOftenAndOffKeepsTheOrder) {
+  Dataset data = synthetic_dataset(3, 3);  // 9 pairs: 8 of a common text, 1 of a rare one
+  for (Sample& p : data.pairs) p.segments[0].texts[0] = "common";
+  data.pairs[4].segments[0].texts[0] = "rare";
+  TrainingSet plain(data, SampleSource::Pairs, 11), off(data, SampleSource::Pairs, 11);
+  off.balance_texts(0.0);
+  for (int k = 0; k < 27; ++k) EXPECT_EQ(off.item_at(k), plain.item_at(k));  // resumed runs keep their order
+
+  auto rare_per_epoch = [](TrainingSet& set, int epoch) {
+    int n = 0;
+    for (int64_t k = 0; k < set.epoch_size(); ++k) n += set.item_at(epoch * set.epoch_size() + k) == 4;
+    return n;
+  };
+  TrainingSet full(data, SampleSource::Pairs, 11), root(data, SampleSource::Pairs, 11);
+  full.balance_texts(1.0);  // the rare text as often as the common one: 8 + 8
+  EXPECT_EQ(full.epoch_size(), 16);
+  root.balance_texts(0.5);  // round(sqrt(8)) = 3
+  EXPECT_EQ(root.epoch_size(), 11);
+  for (int epoch = 0; epoch < 3; ++epoch) {
+    EXPECT_EQ(rare_per_epoch(full, epoch), 8);
+    EXPECT_EQ(rare_per_epoch(root, epoch), 3);
+    std::set<int64_t> seen;
+    for (int64_t k = 0; k < full.epoch_size(); ++k) seen.insert(full.item_at(epoch * full.epoch_size() + k));
+    EXPECT_EQ(seen.size(), 9u);  // every sample still in every epoch
+  }
+  EXPECT_THROW(full.balance_texts(1.5), Error);
+  EXPECT_THROW(full.balance_texts(-0.1), Error);
+}
+
 TEST(TrainingSet, BatchesArePaddedNormalisedSegmentsWithMasks) {
   Dataset data = synthetic_dataset(1, 2);
   TrainingSet set(data, SampleSource::Pairs, 0);

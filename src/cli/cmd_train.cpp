@@ -155,7 +155,7 @@ std::string describe(const RunConfig& c) {
                 "; ema %g, warm-up %lld, %s lr, geometric %g/%g/%g, min-SNR %g, history swap/drop %g/%g, text balance %g",
                 t.ema_decay, static_cast<long long>(t.warmup_steps), t.lr_schedule.c_str(), t.lambda_pos, t.lambda_vel,
                 t.lambda_fc, t.min_snr_gamma, t.history_swap_prob, t.history_drop_prob, t.balance_texts);
-  return out + extra;
+  return out + extra + (t.mirror ? ", mirror images" : "");
 }
 
 void run_train(const TrainArgs& a) {

@@ -175,6 +175,9 @@ class HeaderParser {
              type.find_first_not_of("0123456789", 1) == std::string::npos) {
       out.dtype = NpyDtype::Unicode;
       out.string_chars = std::stoll(type.substr(1));
+      // Zero-width strings take no bytes, so no data could bound how many a shape claims (an
+      // empty header-only file would declare billions); numpy itself stores '' as <U1.
+      check(out.string_chars >= 1, "zero-width strings ('" + descr + "') are not supported");
     } else {
       fail("unsupported dtype '" + descr + "'");
     }

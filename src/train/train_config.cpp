@@ -59,6 +59,7 @@ nlohmann::json TrainOptions::to_json() const {
           {"history_swap_prob", history_swap_prob},
           {"history_drop_prob", history_drop_prob},
           {"balance_texts", balance_texts},
+          {"mirror", mirror},
           {"val_every", val_every}};
 }
 
@@ -82,6 +83,11 @@ int64_t json_int(const nlohmann::json& v, const std::string& where, const std::s
 double json_number(const nlohmann::json& v, const std::string& where, const std::string& key) {
   check_input(v.is_number(), where, "\"" + key + "\" must be a number, got " + v.dump());
   return v.get<double>();
+}
+
+bool json_bool(const nlohmann::json& v, const std::string& where, const std::string& key) {
+  check_input(v.is_boolean(), where, "\"" + key + "\" must be true or false, got " + v.dump());
+  return v.get<bool>();
 }
 
 std::string json_string(const nlohmann::json& v, const std::string& where, const std::string& key) {
@@ -144,6 +150,8 @@ TrainOptions TrainOptions::from_json(const nlohmann::json& j, const std::string&
       o.history_drop_prob = json_number(v, where, key);
     else if (key == "balance_texts")
       o.balance_texts = json_number(v, where, key);
+    else if (key == "mirror")
+      o.mirror = json_bool(v, where, key);
     else if (key == "val_every")
       o.val_every = json_int(v, where, key);
     else
@@ -243,12 +251,12 @@ std::string resume_conflict(const RunConfig& stored, const RunConfig& resumed) {
     return what + " differs";
   };
   nlohmann::json a = stored.train.to_json(), b = resumed.train.to_json();
-  // The schedule, the loss's weights and the text balance may change: none shapes the checkpoint's
-  // state, and the data order is a function of (seed, step, balance), so a resumed run with new values
-  // is an exact fine-tuning branch of the stored one.
+  // The schedule, the loss's weights, the text balance and the mirror images may change: none shapes
+  // the checkpoint's state, and the data order is a function of (seed, step, balance, mirror), so a
+  // resumed run with new values is an exact fine-tuning branch of the stored one.
   for (const char* free_key : {"steps", "save_every", "keep_checkpoints", "val_every", "warmup_steps", "lr_schedule",
                                "lr_decay_steps", "min_lr", "min_snr_gamma", "lambda_pos", "lambda_vel", "lambda_fc",
-                               "balance_texts"}) {
+                               "balance_texts", "mirror"}) {
     a.erase(free_key);
     b.erase(free_key);
   }

@@ -50,6 +50,7 @@ struct TrainOptions {
   double history_swap_prob = 0.0;  // segment 2's past taken from another row's segment 1
   double history_drop_prob = 0.0;  // segment 2 trained without a past
   double balance_texts = 0.0;      // rare instructions drawn more often (TrainingSet::balance_texts); 0 = off
+  bool mirror = false;             // every sample also mirrored left/right, texts too (motion/mirror.h)
   int64_t val_every = 0;           // validation measures every N steps (val.csv); 0 = off
 
   // The learning rate at `step` (1-based) under warm-up and the schedule.
@@ -80,7 +81,8 @@ RunConfig apply_config_file(RunConfig base, const nlohmann::json& file, const st
 // The fields of two configs that must agree for `resumed` to continue `stored`; "" when they do,
 // else a sentence naming the first difference. steps, save_every, keep_checkpoints, val_every, the
 // learning-rate schedule (warmup_steps, lr_schedule, lr_decay_steps, min_lr) and the loss's weights
-// (min_snr_gamma, lambda_pos, lambda_vel, lambda_fc) and balance_texts (a fine-tuning branch) may change.
+// (min_snr_gamma, lambda_pos, lambda_vel, lambda_fc), balance_texts and mirror (a fine-tuning branch) may
+// change.
 std::string resume_conflict(const RunConfig& stored, const RunConfig& resumed);
 
 }  // namespace pcmdm

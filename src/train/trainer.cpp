@@ -8,6 +8,7 @@
 
 #include "data/prepare.h"
 #include "model/motion_model.h"
+#include "motion/mirror.h"
 #include "train/batch_shard.h"
 #include "train/distributed.h"
 #include "util/atomic_file.h"
@@ -90,7 +91,10 @@ RunConfig make_run_config(const Dataset& dataset, RunConfig c, const std::string
   check_input(c.denoiser.max_frames >= dataset.max_len, where,
               "max_frames " + std::to_string(c.denoiser.max_frames) + " is below the data's longest segment (" +
                   std::to_string(dataset.max_len) + " frames)");
-  c.vocabulary = WordTokenizer::build(all_texts(dataset));
+  std::vector<std::string> texts = all_texts(dataset);
+  if (c.train.mirror)  // the mirror images' texts too ("left" where the data only says "right")
+    for (size_t i = 0, n = texts.size(); i < n; ++i) texts.push_back(mirror_text(texts[i]));
+  c.vocabulary = WordTokenizer::build(texts);
   c.data = {{"file", data_file},  {"name", dataset.name},          {"fingerprint", dataset_fingerprint(dataset)},
             {"fps", dataset.fps}, {"clips", dataset.clips.size()}, {"pairs", dataset.pairs.size()}};
   if (dataset.name == "bandai")
@@ -112,7 +116,7 @@ Trainer::Trainer(const Dataset& dataset, RunConfig config, std::string run_dir, 
       device_(device),
       group_(group != nullptr && group->world_size() > 1 ? group : nullptr),
       diffusion_(GaussianDiffusion::cosine(config_.train.num_timesteps, config_.train.num_timesteps, device)),
-      training_set_(dataset, config_.train.samples, config_.train.seed),
+      training_set_(dataset, config_.train.samples, config_.train.seed, Split::Train, config_.train.mirror),
       rng_(config_.train.seed) {
   training_set_.balance_texts(config_.train.balance_texts);
   check_input(config_.denoiser.feature_dim == dataset.dim, "training config",

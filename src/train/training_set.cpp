@@ -5,6 +5,7 @@
 #include <cstring>
 #include <map>
 
+#include "motion/mirror.h"
 #include "util/error.h"
 
 namespace pcmdm {
@@ -22,21 +23,21 @@ TrainBatch TrainBatch::to(torch::Device device) const {
   return b;
 }
 
-TrainingSet::TrainingSet(const Dataset& dataset, SampleSource source, uint64_t seed, Split split)
+TrainingSet::TrainingSet(const Dataset& dataset, SampleSource source, uint64_t seed, Split split, bool mirror)
     : dim_(dataset.dim), seed_(seed) {
   check_input(dataset.dim > 0 && int(dataset.mean.size()) == dataset.dim && int(dataset.std.size()) == dataset.dim,
               "dataset " + dataset.name,
               "has no normalisation statistics for its " + std::to_string(dataset.dim) + " feature dimensions");
+  std::vector<const Sample*> chosen;
   auto take = [&](const std::vector<Sample>& samples) {
-    for (const Sample& s : samples) {
-      if (s.split != split) continue;
-      Item item{s.features, s.segments};
-      dataset.normalise(item.features.data(), s.n_frames());
-      items_.push_back(std::move(item));
-    }
+    for (const Sample& s : samples)
+      if (s.split == split) chosen.push_back(&s);
   };
   if (source != SampleSource::Pairs) take(dataset.clips);
   if (source != SampleSource::Clips) take(dataset.pairs);
+  for (const Sample* s : chosen) items_.push_back({s->features, s->segments});
+  if (mirror && !chosen.empty()) add_mirror_images(dataset);
+  for (Item& item : items_) dataset.normalise(item.features.data(), int(item.features.size() / size_t(dim_)));
   check_input(!items_.empty(), "dataset " + dataset.name,
               std::string("its ") + split_name(split) + " split has no " +
                   (source == SampleSource::Clips   ? "clips"
@@ -50,6 +51,28 @@ TrainingSet::TrainingSet(const Dataset& dataset, SampleSource source, uint64_t s
       min_segment_frames_ = std::min(min_segment_frames_, seg.n_frames);
     }
   balance_texts(0.0);
+}
+
+// Every sample once more, mirrored left to right with its texts ("walk to the left" becomes
+// "walk to the right"): the reflections come from the samples themselves (motion/mirror.h).
+void TrainingSet::add_mirror_images(const Dataset& dataset) {
+  check_input(dataset.feature_options.heading == HeadingMode::Robust, "mirror",
+              "needs samples canonicalised by the body's own heading (data set " + dataset.name +
+                  " uses another, so its mirror images would not face forward)");
+  MirrorFinder finder(dataset.skeleton, "mirror (data set " + dataset.name + ")");
+  for (const Item& item : items_) finder.add(item.features.data(), int(item.features.size() / size_t(dim_)), 4);
+  const Mirror mirror = finder.build();
+  const size_t originals = items_.size();
+  for (size_t i = 0; i < originals; ++i) {
+    Item image;
+    image.features.resize(items_[i].features.size());
+    for (size_t row = 0; row < image.features.size(); row += size_t(dim_))
+      mirror_frame(mirror, &items_[i].features[row], &image.features[row]);
+    image.segments = items_[i].segments;
+    for (Segment& seg : image.segments)
+      for (std::string& text : seg.texts) text = mirror_text(text);
+    items_.push_back(std::move(image));
+  }
 }
 
 void TrainingSet::balance_texts(double alpha) {

@@ -45,8 +45,10 @@ struct BatchPlan {
 class TrainingSet {
  public:
   // The train split of `dataset` under `source` (or another split: validation); BadInput when it
-  // holds no sample of that kind.
-  TrainingSet(const Dataset& dataset, SampleSource source, uint64_t seed, Split split = Split::Train);
+  // holds no sample of that kind. `mirror` adds every sample's left/right mirror image with its
+  // texts mirrored (motion/mirror.h); BadInput when the skeleton is not symmetric.
+  TrainingSet(const Dataset& dataset, SampleSource source, uint64_t seed, Split split = Split::Train,
+              bool mirror = false);
 
   int64_t size() const { return int64_t(items_.size()); }
   // Rare instructions drawn more often: each epoch lists a sample r times, r = round((n_max / n)^alpha)
@@ -83,6 +85,7 @@ class TrainingSet {
   std::vector<int64_t> pool_;   // one epoch's samples before shuffling (indices into items_, repeated)
   std::vector<int64_t> order_;
 
+  void add_mirror_images(const Dataset& dataset);
   SegmentBatch pad(const std::vector<const Item*>& rows, const std::vector<size_t>& phrasings, int segment) const;
 };
 

@@ -217,6 +217,17 @@ TEST(Npy, RefusesShapeWhoseProductOverflows) {
       {"huge2.npy", "overflow"});
 }
 
+// Found by fuzz_npy (session 11): '<U0' items take no bytes, so an empty data section "held" a
+// 1.8-billion-string shape and as_strings() allocated 57 GB.
+TEST(Npy, RefusesZeroWidthStrings) {
+  expect_bad_input(
+      [] {
+        parse_npy(hand_made_npy("{'descr': '<U0', 'fortran_order': False, 'shape': (1, 111, 10, 11311, 11, 13), }", ""),
+                  "empty-strings.npy");
+      },
+      {"empty-strings.npy", "zero-width strings ('<U0')"});
+}
+
 TEST(Npy, RefusesHeaderOver64KiB) {
   std::string dict = "{'descr': '<f8', 'fortran_order': False, 'shape': (1,), }" + std::string(70000, ' ');
   expect_bad_input([&] { parse_npy(hand_made_npy(dict, doubles({1}), 2), "bighead.npy"); }, {"bighead.npy", "64 KiB"});

@@ -63,6 +63,7 @@ TEST(TrainConfig, ASectionOverridesOnlyTheKeysItNames) {
   reweighted.train.min_snr_gamma = 5;
   reweighted.train.lambda_fc = 600;
   reweighted.train.balance_texts = 0.5;
+  reweighted.train.mirror = true;
   EXPECT_EQ(resume_conflict(stored, reweighted), "");
   RunConfig resampled = stored;  // but not of what is drawn each step
   resampled.train.history_swap_prob = 0.5;
@@ -87,6 +88,9 @@ TEST(TrainConfig, BadConfigsAreNamedClearly) {
               apply_config_file(RunConfig{}, {{"train", {{"history", "past"}}}}, "c.json");
             }).find("unknown history source 'past'"),
             std::string::npos);
+  const std::string not_a_bool =
+      error_of([] { apply_config_file(RunConfig{}, {{"train", {{"mirror", 1}}}}, "c.json"); });
+  EXPECT_NE(not_a_bool.find("\"mirror\" must be true or false, got 1"), std::string::npos) << not_a_bool;
   EXPECT_NE(error_of([] { read_json_file("/nonexistent/cfg.json"); }).find("/nonexistent/cfg.json"), std::string::npos);
 }
 
@@ -96,6 +100,12 @@ TEST(TrainConfig, RunConfigRoundTripsThroughJson) {
   EXPECT_EQ(c.denoiser.feature_dim, data.dim);
   EXPECT_EQ(c.denoiser.text_dim, c.text_encoder.dim);
   EXPECT_TRUE(c.vocabulary.knows("forward") && c.vocabulary.knows("motion"));
+  Dataset sideways = data;
+  sideways.pairs[0].segments[0].texts[0] = "step leftwards";
+  EXPECT_FALSE(make_run_config(sideways, testing::tiny_run_config(), "d.pcd").vocabulary.knows("rightwards"));
+  RunConfig mirrored_config = testing::tiny_run_config();
+  mirrored_config.train.mirror = true;  // the mirror images' words are known too
+  EXPECT_TRUE(make_run_config(sideways, mirrored_config, "d.pcd").vocabulary.knows("rightwards"));
   const RunConfig back = RunConfig::from_json(c.to_json(), "run.json");
   EXPECT_EQ(back.to_json(), c.to_json());
   EXPECT_EQ(resume_conflict(c, back), "");

@@ -104,6 +104,41 @@ TEST(TrainingSet, ClipsGiveOnlyFirstSegmentsAndBothMixes) {
   EXPECT_EQ(pairs, 4);  // one epoch of 8 samples holds the 4 pairs
 }
 
+// Mirroring adds each sample's mirror image: "wave the left hand" takes become "wave the right
+// hand" ones, with the lateral root velocity reversed (normalised, so compared through its sign
+// after the mean is put back).
+TEST(TrainingSet, MirrorAddsEveryMirrorImageWithItsTextsMirrored) {
+  Dataset data = testing::bandai_dataset({"wave-left-hand_normal_001", "walk-turn-left_normal_001"}, 30, 90);
+  if (data.name.empty()) GTEST_SKIP() << "../shared not found (set PCMDM_SHARED): no Bandai clips";
+  TrainingSet plain(data, SampleSource::Pairs, 3), mirrored(data, SampleSource::Pairs, 3, Split::Train, true);
+  ASSERT_EQ(mirrored.size(), 2 * plain.size());
+  TrainRng rng(0);
+  auto sided = [](const TrainBatch& b, const std::string& side) {
+    int n = 0;
+    for (const std::string& t : b.first.texts) n += t.find(side) != std::string::npos;
+    return n;
+  };
+  const TrainBatch all_plain = plain.batch(0, int(plain.size()), rng);
+  const TrainBatch all_mirrored = mirrored.batch(0, int(mirrored.size()), rng);
+  EXPECT_EQ(sided(all_plain, "right"), 0);
+  EXPECT_EQ(sided(all_mirrored, "right"), int(plain.size()));
+  EXPECT_EQ(sided(all_mirrored, "left"), int(plain.size()));
+
+  // The turn to the left drifts one way sideways, its mirror image the other way: the summed
+  // lateral velocity (feature 1) of the mirrored set is about zero, the plain set's is not.
+  auto lateral_travel = [&](const TrainBatch& b) {
+    const torch::Tensor v = b.first.x0.select(2, 1) * data.std[1] + data.mean[1];
+    return (v * b.first.mask.to(torch::kFloat)).sum().item<double>();
+  };
+  const double plain_travel = lateral_travel(all_plain), mirrored_travel = lateral_travel(all_mirrored);
+  EXPECT_GT(std::abs(plain_travel), 0.2) << "metres: the clips should travel sideways";
+  EXPECT_LT(std::abs(mirrored_travel), 1e-3 * std::abs(plain_travel));
+
+  Dataset reference = data;
+  reference.feature_options.heading = HeadingMode::Reference;
+  EXPECT_THROW(TrainingSet(reference, SampleSource::Pairs, 3, Split::Train, true), Error);
+}
+
 TEST(TrainingSet, NoTrainSamplesIsAClearError) {
   Dataset data = synthetic_dataset(1, 1);
   for (auto& s : data.pairs) s.split = Split::Test;

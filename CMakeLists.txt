@@ -154,6 +154,11 @@ if(PCMDM_FUZZ)
   add_subdirectory(fuzz)
 endif()
 
+# Root travel of real takes (docs/TRAINING.md, "Session 11"); plain C++.
+add_executable(pcmdm_take_travel ${CMAKE_SOURCE_DIR}/bench/take_travel.cpp)
+target_link_libraries(pcmdm_take_travel PRIVATE pcmdm_io pcmdm_motion)
+set_target_properties(pcmdm_take_travel PROPERTIES EXCLUDE_FROM_ALL ON)
+
 # The server's load test (scripts/load-test.sh): plain C++, talks to `pcmdm serve` over loopback.
 add_executable(pcmdm_load_test ${CMAKE_SOURCE_DIR}/bench/load_test.cpp)
 target_link_libraries(pcmdm_load_test PRIVATE nlohmann_json::nlohmann_json Threads::Threads)

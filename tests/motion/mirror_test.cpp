@@ -81,6 +81,12 @@ TEST(Mirror, BandaiTakeMirrorsJointByJoint) {
   }
   const Mirror mirror = finder.build();
   EXPECT_EQ(mirror.partner[sk.index_of("UpperArm_L")], sk.index_of("UpperArm_R"));
+  // Bandai's axes: the hips' local Y is lateral, the spine's Z, and each limb's frame is its
+  // partner's turned half a turn (docs/TRAINING.md, "Mirroring").
+  EXPECT_EQ(mirror.reflection[sk.index_of("Hips")], (Mat3{1, 0, 0, 0, -1, 0, 0, 0, 1}));
+  EXPECT_EQ(mirror.reflection[sk.index_of("Spine")], (Mat3{1, 0, 0, 0, 1, 0, 0, 0, -1}));
+  for (const char* limb : {"UpperArm_L", "LowerArm_R", "UpperLeg_L", "Foot_R"})
+    EXPECT_EQ(mirror.reflection[sk.index_of(limb)], (Mat3{-1, 0, 0, 0, -1, 0, 0, 0, -1})) << limb;
 
   const BandaiTake& take = takes[0];
   const int T = take.features.n_frames, D = take.features.dim, J = sk.n_joints();

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Where a model walks: for each prompt, 4 s generated with seeds 0-7, the mean root travel in
 # metres along x (the body's left at frame 0) and z (forward). docs/TRAINING.md, "Session 11".
-# Usage: scripts/lateral-travel.sh MODEL ["prompt" ...]   (default: walk to the left/right, walk forward)
+# Usage: [GUIDANCE=s] scripts/lateral-travel.sh MODEL ["prompt" ...]   (default: walk to the left/right,
+# walk forward; GUIDANCE is generate's --guidance, default the model's default 2)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 model=${1:?usage: scripts/lateral-travel.sh MODEL [PROMPT...]}
@@ -12,7 +13,7 @@ out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 for text in "${prompts[@]}"; do
   for seed in 0 1 2 3 4 5 6 7; do
-    build/pcmdm generate --model "$model" --prompt "$text:4" --seed "$seed" --out "$out/$seed" --quiet >/dev/null
+    build/pcmdm generate --model "$model" --prompt "$text:4" --seed "$seed" --guidance "${GUIDANCE:-2}" --out "$out/$seed" --quiet >/dev/null
   done
   # joints.npy is T x J x 3 float32 (little-endian, C order): read with the standard library only.
   python3 - "$text" "$out" <<'PY'

@@ -277,4 +277,22 @@ double mean_root_speed(const JointTrack& track, double fps, int first, int count
   return sum * fps / double(count - 1);
 }
 
+double body_motion(const JointTrack& track, int first, int count) {
+  if (first < 0 || count < 0 || first + count > track.n_frames) fail_internal("body_motion: frames outside the track");
+  if (count < 2 || track.n_joints < 2) return 0.0;
+  double sum = 0;
+  for (int j = 1; j < track.n_joints; ++j) {
+    double mean[3] = {0, 0, 0}, sq = 0;
+    for (int t = first; t < first + count; ++t)
+      for (int d = 0; d < 3; ++d) mean[d] += (track.at(t, j)[d] - track.at(t, 0)[d]) / count;
+    for (int t = first; t < first + count; ++t)
+      for (int d = 0; d < 3; ++d) {
+        const double e = track.at(t, j)[d] - track.at(t, 0)[d] - mean[d];
+        sq += e * e;
+      }
+    sum += std::sqrt(sq / count);
+  }
+  return sum / double(track.n_joints - 1);
+}
+
 }  // namespace pcmdm

@@ -114,6 +114,12 @@ FootSkating foot_skating(const JointTrack& track, const std::vector<int>& feet, 
 // Mean horizontal (x, z) speed of the root (joint 0) over frames [first, first + count), m/s.
 double mean_root_speed(const JointTrack& track, double fps, int first, int count);
 
+// Body motion inside [first, first + count): every non-root joint's position relative to the root,
+// its RMS distance from its own mean over the frames, averaged over the joints (m). A body holding
+// one pose scores 0 however far it travels; a bow, a kick or a wave scores what the limbs sweep.
+// It catches what the evaluator's R-precision cannot: a frozen pose typical enough to be recognised.
+double body_motion(const JointTrack& track, int first, int count);
+
 // The window of `window` frames around a boundary: [boundary - window/2, boundary + window - window/2).
 inline int jerk_window_start(int boundary, int window) { return boundary - window / 2; }
 

@@ -30,10 +30,10 @@ struct Collected {
   std::vector<double> td, td_aligned;
   std::vector<std::vector<double>> jerk_curves;
   std::vector<std::string> own_texts;  // when set: what the motions are scored against instead
-  // Plausibility inside segments: per segment, and the root speed per action.
+  // Plausibility inside segments: per segment, and the root speed and body motion per action.
   std::vector<double> segment_jerk, segment_jerk_peak;
   FootSkating skating;
-  std::map<std::string, std::vector<double>> speed_by_action;
+  std::map<std::string, std::vector<double>> speed_by_action, body_motion_by_action;
 };
 
 // The action of a prompt, for the per-action root speed: its text up to the first comma
@@ -256,7 +256,7 @@ class Evaluation {
     add_plausibility(c, track.joints, first_frames, n_frames, prompts);
   }
 
-  // Jerk, foot skating and root speed inside each segment (never across a transition).
+  // Jerk, foot skating, root speed and body motion inside each segment (never across a transition).
   void add_plausibility(Collected& c, const JointTrack& track, const std::vector<int>& first_frames,
                         const std::vector<int>& n_frames, const std::vector<Prompt>& prompts) {
     for (size_t i = 0; i < first_frames.size(); ++i) {
@@ -264,9 +264,11 @@ class Evaluation {
       if (j.values > 0) c.segment_jerk.push_back(j.mean), c.segment_jerk_peak.push_back(j.peak);
       const FootSkating f = foot_skating(track, feet_, data_.fps, first_frames[i], n_frames[i]);
       c.skating.skating += f.skating, c.skating.contact += f.contact;
-      if (i < prompts.size())
-        c.speed_by_action[action_of(prompts[i].text)].push_back(
-            mean_root_speed(track, data_.fps, first_frames[i], n_frames[i]));
+      if (i < prompts.size()) {
+        const std::string action = action_of(prompts[i].text);
+        c.speed_by_action[action].push_back(mean_root_speed(track, data_.fps, first_frames[i], n_frames[i]));
+        c.body_motion_by_action[action].push_back(body_motion(track, first_frames[i], n_frames[i]));
+      }
     }
   }
 
@@ -302,6 +304,7 @@ class Evaluation {
     }
     if (c.skating.contact > 0) v["skating"] = c.skating.ratio();
     for (const auto& [action, speeds] : c.speed_by_action) v["speed:" + action] = mean_interval(speeds).mean;
+    for (const auto& [action, m] : c.body_motion_by_action) v["body_motion:" + action] = mean_interval(m).mean;
     return v;
   }
 

@@ -29,12 +29,13 @@ std::string table(const StreamResult& s, const std::vector<std::pair<std::string
   return out;
 }
 
-// Rows: the actions seen in any row; columns: the methods (Real first); cells: mean root speed.
-std::string speed_table(const StreamResult& s) {
+// Rows: the actions seen in any row; columns: the methods (Real first); cells: the per-action
+// measure stored under "<prefix><action>" (mean root speed, body motion).
+std::string per_action_table(const StreamResult& s, const std::string& prefix, int decimals) {
   std::set<std::string> actions;
   for (const EvalRow& row : s.rows)
     for (const auto& [key, m] : row.metrics)
-      if (key.rfind("speed:", 0) == 0) actions.insert(key.substr(6));
+      if (key.rfind(prefix, 0) == 0) actions.insert(key.substr(prefix.size()));
   if (actions.empty()) return "";
   std::string out = "| Action |", rule = "|---|";
   for (const EvalRow& row : s.rows) out += " " + row.method + " |", rule += "---|";
@@ -42,9 +43,9 @@ std::string speed_table(const StreamResult& s) {
   for (const std::string& a : actions) {
     out += "| " + a + " |";
     for (const EvalRow& row : s.rows) {
-      auto it = row.metrics.find("speed:" + a);
+      auto it = row.metrics.find(prefix + a);
       char buf[32] = "n/a";
-      if (it != row.metrics.end()) std::snprintf(buf, sizeof buf, "%.2f", it->second.mean);
+      if (it != row.metrics.end()) std::snprintf(buf, sizeof buf, "%.*f", decimals, it->second.mean);
       out += std::string(" ") + buf + " |";
     }
     out += "\n";
@@ -111,8 +112,12 @@ std::string report_markdown(const EvalReport& report) {
         "peak per segment, averaged over segments. Foot skating: the share of foot-joint frames within 5 cm of the "
         "floor (the 2nd percentile of the clip's foot heights) that move faster than 0.5 m/s; foot joints: " +
         feet + ".\n";
-    const std::string speeds = speed_table(st);
+    const std::string speeds = per_action_table(st, "speed:", 2);
     if (!speeds.empty()) out += "\n### Mean root speed per action (m/s)\n\n" + speeds;
+    const std::string motion = per_action_table(st, "body_motion:", 3);
+    if (!motion.empty())
+      out += "\n### Body motion per action (m: each joint's RMS distance from its mean position relative to "
+             "the root, averaged over the joints; 0 is a held pose)\n\n" + motion;
   }
   return out;
 }

@@ -1,4 +1,5 @@
-// The plausibility measures inside segments (jerk, foot skating, root speed) on hand-made tracks.
+// The plausibility measures inside segments (jerk, foot skating, root speed, body motion) on
+// hand-made tracks.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -72,6 +73,28 @@ TEST(Plausibility, AFlickerHasALargeJerk) {
   for (int f = 0; f < n; ++f) x[size_t(f)] = f % 2 ? 0.01 : -0.01;  // 2 cm period-2 flicker
   const SegmentJerk j = segment_jerk(walker(n, 30, 0.0, x, zero), 0, n);
   EXPECT_NEAR(j.mean, 0.08, 1e-12);  // (1 + 3 + 3 + 1) x 0.01
+}
+
+TEST(Plausibility, AHeldPoseHasNoBodyMotionHoweverFarItTravels) {
+  const int n = 30;
+  std::vector<double> x(n), y(n, 0.0);
+  for (int f = 0; f < n; ++f) x[size_t(f)] = 1.5 * f / 30.0;  // the feet travel with the root
+  EXPECT_NEAR(body_motion(walker(n, 30, 1.5, x, y), 0, n), 0.0, 1e-12);
+}
+
+TEST(Plausibility, BodyMotionIsTheLimbsRmsSweep) {
+  const int n = 40;  // a whole number of periods: the mean of a sine over them is 0
+  std::vector<double> x(n), y(n, 0.0);
+  for (int f = 0; f < n; ++f) x[size_t(f)] = 0.2 * std::sin(2 * M_PI * f / 20.0);  // +-0.2 m, both feet
+  const JointTrack t = walker(n, 30, 0.0, x, y);
+  EXPECT_NEAR(body_motion(t, 0, n), 0.2 / std::sqrt(2.0), 1e-9);
+  // Only the frames asked about count: a half-second still stretch scores 0 inside the same track.
+  std::vector<double> x2 = x;
+  for (int f = 20; f < n; ++f) x2[size_t(f)] = 0.1;
+  const JointTrack t2 = walker(n, 30, 0.0, x2, y);
+  EXPECT_NEAR(body_motion(t2, 20, 20), 0.0, 1e-12);
+  EXPECT_NEAR(body_motion(t2, 0, 20), 0.2 / std::sqrt(2.0), 1e-9);
+  EXPECT_EQ(body_motion(t, 0, 1), 0.0);
 }
 
 }  // namespace

@@ -82,7 +82,8 @@ TEST(EvalProtocol, EndToEndOnTinyModelsWritesBothTablesForBothStreams) {
   for (const char* row : {"| Real |", "| MDM |", "| MDM + inpainting |", "| MDM + compositional |", "| PCMDM |",
                           "| PCMDM + inpainting |", "| PCMDM + compositional |"})
     EXPECT_NE(md.find(row), std::string::npos) << row;
-  for (const char* title : {"Stream (a)", "Stream (b)", "### Table 1", "### Table 2", "FID (segments)", "AUJ"})
+  for (const char* title : {"Stream (a)", "Stream (b)", "### Table 1", "### Table 2", "FID (segments)", "AUJ",
+                            "### Mean root speed per action", "### Body motion per action"})
     EXPECT_NE(md.find(title), std::string::npos) << title;
 
   const nlohmann::json j = nlohmann::json::parse(read_file(out + "/report.json"));
@@ -97,6 +98,20 @@ TEST(EvalProtocol, EndToEndOnTinyModelsWritesBothTablesForBothStreams) {
         EXPECT_TRUE(std::isfinite(row["metrics"][key]["mean"].get<double>()));
       }
   }
+  // Every row measures the body's motion per action, and the real clips move.
+  for (const char* stream : {"pairs", "mixed"})
+    for (const auto& row : j["streams"][stream]["rows"]) {
+      int actions = 0;
+      for (const auto& [key, m] : row["metrics"].items())
+        if (key.rfind("body_motion:", 0) == 0) {
+          ++actions;
+          EXPECT_TRUE(std::isfinite(m["mean"].get<double>())) << key;
+          if (row["method"] == "Real") {
+            EXPECT_GT(m["mean"].get<double>(), 0.0) << stream << " " << key;
+          }
+        }
+      EXPECT_GT(actions, 0) << stream << " " << row["method"];
+    }
   // The real pairs are cut from one clip: their transition is one real frame step, far below a
   // random network's jump between two independently generated segments.
   const auto& pairs = j["streams"]["pairs"]["rows"];

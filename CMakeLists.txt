@@ -84,7 +84,7 @@ pcmdm_module(export DEPS util motion io)  # decode + every output file format, p
 target_link_libraries(pcmdm_render PUBLIC PNG::PNG GIF::GIF)
 pcmdm_module(diffusion TORCH DEPS util)
 pcmdm_module(text TORCH DEPS util io)
-pcmdm_module(model TORCH DEPS util io motion text)
+pcmdm_module(model TORCH DEPS util io motion text diffusion)  # diffusion: the input skip's schedule
 pcmdm_module(sampling TORCH DEPS util diffusion export model motion text)
 pcmdm_module(train TORCH DEPS util data diffusion io model motion render text)
 pcmdm_module(eval TORCH DEPS util data export io model motion render sampling text)

@@ -2,9 +2,11 @@
 //   slot 0: z_t = MLP(sin(t)) + W_text c         (MDM's TimestepEmbedder + text projection)
 //   slots 1..h: W_past X^h_i, slot h+1: separator (the Past Encoder; absent when h = 0)
 //   slots h+2..: W_in x_t^j                      (frames, always from slot h+2)
-// with a sinusoidal position added per slot, returning x0_hat = W_out(encoder(...)) per frame.
+// with a sinusoidal position added per slot, returning x0_hat = W_out(encoder(...)) per frame,
+// or with input_skip x0_hat = sqrt(abar_t) x_t + sqrt(1 - abar_t) W_out(encoder(...)).
 #include <cmath>
 
+#include "diffusion/gaussian_diffusion.h"
 #include "model/denoiser.h"
 #include "util/error.h"
 
@@ -50,6 +52,13 @@ DenoiserImpl::DenoiserImpl(const DenoiserConfig& config) : config_(config) {
   encoder_ =
       register_module("encoder", nn::TransformerEncoder(nn::TransformerEncoderOptions(layer, config_.num_layers)));
   output_proj_ = register_module("output_proj", nn::Linear(d, config_.feature_dim));
+  if (config_.input_skip) {  // plain numbers, not buffers: the weights file is the same either way
+    const Schedule schedule = make_schedule(cosine_betas(DenoiserConfig::kSkipTimesteps));
+    for (const double abar : schedule.alphas_cumprod) {
+      skip_x_.push_back(float(std::sqrt(abar)));
+      skip_f_.push_back(float(std::sqrt(1.0 - abar)));
+    }
+  }
 }
 
 // z_t = embed(t) + proj(text): MDM's TimestepEmbedder (sinusoid -> Linear, SiLU, Linear).
@@ -87,7 +96,19 @@ torch::Tensor DenoiserImpl::forward(const torch::Tensor& x_t, const torch::Tenso
 
   const torch::Tensor seq = dropout_->forward(torch::cat(tokens, 1) + torch::cat(slots, 0).unsqueeze(0));
   const torch::Tensor out = encoder_->forward(seq.transpose(0, 1), {}, torch::cat(ignore, 1));  // [S, B, d]
-  return output_proj_->forward(out.slice(0, out.size(0) - frames).transpose(0, 1));
+  const torch::Tensor f = output_proj_->forward(out.slice(0, out.size(0) - frames).transpose(0, 1));
+  if (!config_.input_skip) return f;
+  const torch::Tensor steps = timesteps.to(torch::kCPU, torch::kInt64).contiguous();
+  std::vector<float> a, b;
+  for (int64_t i = 0; i < batch; ++i) {
+    const int64_t t = steps[i].item<int64_t>();
+    check_input(t >= 0 && t < DenoiserConfig::kSkipTimesteps, "denoiser",
+                "timestep " + std::to_string(t) + " is outside the input skip's 0.." +
+                    std::to_string(DenoiserConfig::kSkipTimesteps - 1));
+    a.push_back(skip_x_[size_t(t)]), b.push_back(skip_f_[size_t(t)]);
+  }
+  const auto opts = f.options();
+  return torch::tensor(a).to(opts).view({batch, 1, 1}) * x + torch::tensor(b).to(opts).view({batch, 1, 1}) * f;
 }
 
 void DenoiserImpl::check_inputs(const torch::Tensor& x_t, const torch::Tensor& timesteps, const torch::Tensor& text_emb,

@@ -23,6 +23,12 @@ struct DenoiserConfig {
   int past_frames = 5;  // h; 0 makes plain MDM
   int text_dim = 512;
   int max_frames = 300;  // longest x_t the positional table covers
+  // x0_hat = sqrt(abar_t) x_t + sqrt(1 - abar_t) F (v-prediction's parameterisation, EDM's
+  // preconditioning with sigma_data = 1) instead of the paper's x0_hat = F: copying x_t at low
+  // noise is then free, where a plain x0 network has to learn it (docs/QUALITY.md). Uses the
+  // 1000-step cosine schedule every sampler here runs on. Off by default (the paper's Eq. 7).
+  bool input_skip = false;
+  static constexpr int kSkipTimesteps = 1000;
 
   nlohmann::json to_json() const;
   // Throws BadInput on bad values and unknown keys (keys starting with '_' are comments);
@@ -40,6 +46,7 @@ class DenoiserImpl : public torch::nn::Module {
   // x_t [B, T, D]; timesteps [B] int64; text_emb [B, text_dim] (zeros = unconditional);
   // past [B, h, D] or undefined; has_past [B] bool or undefined (all true when past is given);
   // frame_mask [B, T] bool, true = real frame, or undefined (all real). Returns x0_hat [B, T, D]
+  // (with input_skip, sqrt(abar_t) x_t + sqrt(1 - abar_t) times the network's output)
   // (values at padding frames are meaningless). With past_frames = 0 (MDM) past is ignored.
   // A row's output does not depend on padding frames, on its past when has_past is false, nor on
   // the other rows of the batch. Throws BadInput for shapes that do not fit the config (e.g. T
@@ -57,6 +64,7 @@ class DenoiserImpl : public torch::nn::Module {
   torch::nn::Linear past_proj_{nullptr};
   torch::nn::Sequential time_mlp_{nullptr};
   torch::Tensor separator_, positions_;
+  std::vector<float> skip_x_, skip_f_;  // input_skip: sqrt(abar_t), sqrt(1 - abar_t) per timestep
   torch::nn::Dropout dropout_{nullptr};
   torch::nn::TransformerEncoder encoder_{nullptr};
 

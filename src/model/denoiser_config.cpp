@@ -29,9 +29,11 @@ void check_range(int v, int lo, int hi, const std::string& where, const std::str
 }  // namespace
 
 nlohmann::json DenoiserConfig::to_json() const {
-  return {{"feature_dim", feature_dim}, {"latent_dim", latent_dim}, {"num_heads", num_heads},
-          {"ff_dim", ff_dim},           {"num_layers", num_layers}, {"dropout", dropout},
-          {"past_frames", past_frames}, {"text_dim", text_dim},     {"max_frames", max_frames}};
+  nlohmann::json j = {{"feature_dim", feature_dim}, {"latent_dim", latent_dim}, {"num_heads", num_heads},
+                      {"ff_dim", ff_dim},           {"num_layers", num_layers}, {"dropout", dropout},
+                      {"past_frames", past_frames}, {"text_dim", text_dim},     {"max_frames", max_frames}};
+  if (input_skip) j["input_skip"] = true;  // absent = the paper's x0 network, as in older files
+  return j;
 }
 
 DenoiserConfig DenoiserConfig::from_json(const nlohmann::json& j, const std::string& where) {
@@ -57,7 +59,10 @@ DenoiserConfig DenoiserConfig::from_json(const nlohmann::json& j, const std::str
       c.text_dim = read_int(v, where, key);
     else if (key == "max_frames")
       c.max_frames = read_int(v, where, key);
-    else
+    else if (key == "input_skip") {
+      check_input(v.is_boolean(), where, "\"input_skip\" must be true or false, got " + v.dump());
+      c.input_skip = v.get<bool>();
+    } else
       fail_input(where, "unknown key \"" + key + "\"");
   }
   c.validate(where);

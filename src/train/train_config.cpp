@@ -262,7 +262,12 @@ std::string resume_conflict(const RunConfig& stored, const RunConfig& resumed) {
   }
   const nlohmann::json data_a = {{"fingerprint", stored.data.value("fingerprint", "")}},
                        data_b = {{"fingerprint", resumed.data.value("fingerprint", "")}};
-  for (const auto& d : {differs(stored.denoiser.to_json(), resumed.denoiser.to_json(), "denoiser config"),
+  // The input skip changes what the same weights compute, not their shapes: switching it on is a
+  // fine-tuning branch too.
+  nlohmann::json net_a = stored.denoiser.to_json(), net_b = resumed.denoiser.to_json();
+  net_a.erase("input_skip");
+  net_b.erase("input_skip");
+  for (const auto& d : {differs(net_a, net_b, "denoiser config"),
                         differs(stored.text_encoder.to_json(), resumed.text_encoder.to_json(), "text encoder config"),
                         differs(a, b, "training option"), differs(data_a, data_b, "data set")})
     if (!d.empty()) return d;

@@ -6,6 +6,7 @@
 #include <functional>
 #include <limits>
 
+#include "diffusion/gaussian_diffusion.h"
 #include "model/denoiser.h"
 #include "util/error.h"
 
@@ -207,6 +208,45 @@ TEST(Denoiser, TinyModelOverfitsOneMapping) {
     opt.step();
   }
   EXPECT_LT(last, first / 10.0) << "loss " << first << " -> " << last;
+}
+
+// input_skip: x0_hat = sqrt(abar_t) x_t + sqrt(1 - abar_t) F with F the same weights' plain output.
+TEST(Denoiser, InputSkipMixesXtIntoTheSameWeightsOutput) {
+  torch::NoGradGuard no_grad;
+  Denoiser plain = make_eval_model();
+  DenoiserConfig c = small_config();
+  c.input_skip = true;
+  Denoiser skip(c);
+  skip->to(test_device());
+  skip->eval();
+  auto from = plain->named_parameters(true), to = skip->named_parameters(true);
+  for (const auto& p : from) to[p.key()].copy_(p.value());
+  const torch::Tensor x_t = randn({3, 9, kD}), text = randn({3, kText}), past = randn({3, kPast, kD});
+  const torch::Tensor t = steps({0, 500, 999});
+  const torch::Tensor f = plain->forward(x_t, t, text, past), out = skip->forward(x_t, t, text, past);
+  const Schedule s = make_schedule(cosine_betas(1000));
+  for (int64_t row = 0; row < 3; ++row) {
+    const double abar = s.alphas_cumprod[size_t(t[row].item<int64_t>())];
+    const torch::Tensor expected = std::sqrt(abar) * x_t[row] + std::sqrt(1.0 - abar) * f[row];
+    EXPECT_LT(max_abs(out[row] - expected), kSame) << "row " << row;
+  }
+  // At t = 0 the output is nearly the input itself: copying costs the network nothing.
+  EXPECT_LT(max_abs(out[0] - x_t[0]), 0.05 * (1.0 + max_abs(f[0])));
+  EXPECT_THROW(skip->forward(x_t, steps({0, 500, 1000}), text, past), Error);
+  // The weights file is the same either way: no buffer was added.
+  EXPECT_EQ(plain->named_buffers(true).size(), skip->named_buffers(true).size());
+}
+
+TEST(Denoiser, InputSkipIsOffByDefaultAndWrittenOnlyWhenOn) {
+  DenoiserConfig c = small_config();
+  EXPECT_FALSE(c.input_skip);
+  EXPECT_FALSE(c.to_json().contains("input_skip"));
+  c.input_skip = true;
+  EXPECT_EQ(c.to_json()["input_skip"], true);
+  EXPECT_TRUE(DenoiserConfig::from_json(c.to_json()).input_skip);
+  nlohmann::json bad = c.to_json();
+  bad["input_skip"] = 1;
+  EXPECT_THROW(DenoiserConfig::from_json(bad), Error);
 }
 
 }  // namespace

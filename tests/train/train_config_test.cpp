@@ -65,6 +65,14 @@ TEST(TrainConfig, ASectionOverridesOnlyTheKeysItNames) {
   reweighted.train.balance_texts = 0.5;
   reweighted.train.mirror = true;
   EXPECT_EQ(resume_conflict(stored, reweighted), "");
+  RunConfig skipped = stored;  // and so is the denoiser's input skip (same weights, new x0_hat)
+  skipped.denoiser.input_skip = true;
+  EXPECT_EQ(resume_conflict(stored, skipped), "");
+  const RunConfig skip_file = apply_config_file(stored, {{"denoiser", {{"input_skip", true}}}}, "c.json");
+  EXPECT_TRUE(skip_file.denoiser.input_skip);
+  RunConfig wider = stored;  // where a shape change is not
+  wider.denoiser.ff_dim *= 2;
+  EXPECT_NE(resume_conflict(stored, wider).find("ff_dim"), std::string::npos);
   RunConfig resampled = stored;  // but not of what is drawn each step
   resampled.train.history_swap_prob = 0.5;
   EXPECT_NE(resume_conflict(stored, resampled).find("history_swap_prob"), std::string::npos);

@@ -27,7 +27,7 @@ struct TrainArgs {
   int batch = 0;
   double lr = 0, weight_decay = 0, grad_clip = 0, text_drop = 0, ema = 0;
   uint64_t seed = 0;
-  bool resume = false, quiet = false;
+  bool resume = false, restart_ema = false, quiet = false;
   // Data-parallel training; the flags win over RANK, WORLD_SIZE, MASTER_ADDR, MASTER_PORT.
   int rank = 0, world_size = 1, master_port = 0;
   std::string master_addr, dist_backend = "auto";
@@ -178,9 +178,13 @@ void run_train(const TrainArgs& a) {
   auto say = [&](const std::string& line) {
     if (!quiet) std::fprintf(stderr, "%s\n", line.c_str());
   };
-  if (a.resume)
+  if (a.resume) {
     trainer->resume(say);
-  else
+    if (a.restart_ema) {
+      trainer->restart_ema();
+      say("the moving average starts again from the live weights at step " + std::to_string(trainer->step()));
+    }
+  } else
     trainer->start();
   say("pcmdm train: " + describe(config) + "; " + std::to_string(config.train.steps) + " steps on " +
       (device.is_cuda() ? "cuda" : "cpu (" + threads + ")") +
@@ -245,6 +249,10 @@ void setup(CLI::App& app) {
                   "CPU cores: blas (OpenBLAS threads, torch 1), torch (torch threads, OpenBLAS 1) or stock")
       ->capture_default_str();
   sub->add_flag("--resume", a->resume, "Continue the run in --out from its newest valid checkpoint");
+  sub->add_flag("--restart-ema", a->restart_ema,
+                "With --resume: restart the weights' moving average from the live weights (a branch whose "
+                "parameterisation changed)")
+      ->needs("--resume");
   o["--rank"] = sub->add_option("--rank", a->rank, "Data-parallel: this process's rank, 0..world-1 (else $RANK)");
   o["--world-size"] = sub->add_option("--world-size", a->world_size,
                                       "Data-parallel: number of processes (else $WORLD_SIZE, else 1); "

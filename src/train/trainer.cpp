@@ -203,6 +203,11 @@ static std::vector<torch::Tensor> state_of(const torch::nn::Module& denoiser, co
 
 std::vector<torch::Tensor> Trainer::ema_tensors() const { return state_of(*ema_denoiser_, *ema_text_, true); }
 
+void Trainer::restart_ema() {
+  check_input(bool(ema_denoiser_), run_dir_, "--restart-ema: the run keeps no moving average (ema_decay 0)");
+  copy_weights_to_ema();
+}
+
 void Trainer::copy_weights_to_ema() {
   torch::NoGradGuard no_grad;
   const std::vector<torch::Tensor> live = state_of(*denoiser_, *text_, true), ema = ema_tensors();

@@ -87,6 +87,10 @@ class Trainer {
   // The validation measures (val.csv) on the fixed validation set; empty without a val split.
   ValidationRecord validate();
   bool has_ema() const { return bool(ema_denoiser_); }
+  // The moving average starts again from the live weights (after resume(), before run()): for a
+  // branch whose parameterisation changed (e.g. the denoiser's input skip switched on), where an
+  // average that still holds the old regime's weights is neither model. BadInput without an average.
+  void restart_ema();
 
  private:
   torch::Tensor step_loss(const TrainCallbacks& callbacks, int64_t step);

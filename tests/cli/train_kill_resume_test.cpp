@@ -123,5 +123,19 @@ TEST(TrainKillResume, TruncatedNewestCheckpointFallsBackToThePreviousOne) {
   expect_same_state(checkpoint_path(dir + "/reference", kSteps), checkpoint_path(dir + "/run", kSteps));
 }
 
+// --restart-ema only means something for a run that goes on: without --resume it is refused
+// before anything is written.
+TEST(TrainKillResume, RestartEmaWithoutResumeIsRefused) {
+  const std::string dir = testing::make_temp_dir("restart_ema_alone");
+  const std::string data = dir + "/tiny.pcd", config = dir + "/tiny.json";
+  write_tiny_run_inputs(data, config);
+  std::vector<std::string> args = train_args(data, config, dir + "/run");
+  args.push_back("--restart-ema");
+  const int status = wait_for(start_train(args));
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_NE(WEXITSTATUS(status), 0);
+  EXPECT_FALSE(file_exists(dir + "/run/run.json"));
+}
+
 }  // namespace
 }  // namespace pcmdm

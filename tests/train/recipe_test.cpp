@@ -14,6 +14,7 @@
 #include "train/trainer.h"
 #include "train_test_data.h"
 #include "util/atomic_file.h"
+#include "util/error.h"
 
 namespace pcmdm {
 namespace {
@@ -104,6 +105,41 @@ TEST(Recipe, FullRecipeResumesBitIdenticalIncludingTheMovingAverage) {
   EXPECT_TRUE(file_exists(split_dir + "/val.png"));
   fs::remove_all(straight_dir);
   fs::remove_all(split_dir);
+}
+
+// A branch that changes the parameterisation restarts the average: after restart_ema() the saved
+// model is the live weights, and training on averages from there.
+TEST(Recipe, RestartedMovingAverageStartsFromTheLiveWeights) {
+  const Dataset data = with_validation_pairs();
+  const std::string dir = fresh_dir("recipe-restart-ema");
+  {
+    Trainer first(data, full_recipe(data, 4), dir, torch::kCPU);
+    first.start();
+    first.run();
+  }
+  Trainer second(data, full_recipe(data, 4), dir, torch::kCPU);
+  second.resume();
+  {
+    const MotionModel averaged = MotionModel::load(dir, torch::kCPU);
+    bool differs = false;
+    for (const auto& p : averaged.denoiser->named_parameters())
+      differs = differs || !p.value().equal(second.denoiser().named_parameters()[p.key()]);
+    ASSERT_TRUE(differs);  // else the test below could not fail
+  }
+  second.restart_ema();
+  second.save_model();
+  const MotionModel restarted = MotionModel::load(dir, torch::kCPU);
+  for (const auto& p : restarted.denoiser->named_parameters())
+    EXPECT_TRUE(p.value().equal(second.denoiser().named_parameters()[p.key()])) << p.key();
+  fs::remove_all(dir);
+
+  RunConfig plain = full_recipe(data, 2);
+  plain.train.ema_decay = 0;
+  const std::string plain_dir = fresh_dir("recipe-no-ema");
+  Trainer no_average(data, plain, plain_dir, torch::kCPU);
+  no_average.start();
+  EXPECT_THROW(no_average.restart_ema(), Error);
+  fs::remove_all(plain_dir);
 }
 
 TEST(Recipe, HistoryAugmentationDrawsOtherPairsAndDropsSome) {

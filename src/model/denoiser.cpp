@@ -52,11 +52,18 @@ DenoiserImpl::DenoiserImpl(const DenoiserConfig& config) : config_(config) {
   encoder_ =
       register_module("encoder", nn::TransformerEncoder(nn::TransformerEncoderOptions(layer, config_.num_layers)));
   output_proj_ = register_module("output_proj", nn::Linear(d, config_.feature_dim));
-  if (config_.input_skip) {  // plain numbers, not buffers: the weights file is the same either way
+  if (config_.any_skip()) {  // plain numbers, not buffers: the weights file is the same either way
     const Schedule schedule = make_schedule(cosine_betas(DenoiserConfig::kSkipTimesteps));
+    const double sd2 = config_.skip_data_std * config_.skip_data_std;
     for (const double abar : schedule.alphas_cumprod) {
-      skip_x_.push_back(float(std::sqrt(abar)));
-      skip_f_.push_back(float(std::sqrt(1.0 - abar)));
+      if (config_.input_skip) {
+        skip_x_.push_back(float(std::sqrt(abar)));
+        skip_f_.push_back(float(std::sqrt(1.0 - abar)));
+      } else {  // the Wiener blend: c on x_t / sqrt(abar_t), 1 - c on F
+        const double c = sd2 / ((1.0 - abar) / abar + sd2);
+        skip_x_.push_back(float(c / std::sqrt(abar)));
+        skip_f_.push_back(float(1.0 - c));
+      }
     }
   }
 }
@@ -97,7 +104,7 @@ torch::Tensor DenoiserImpl::forward(const torch::Tensor& x_t, const torch::Tenso
   const torch::Tensor seq = dropout_->forward(torch::cat(tokens, 1) + torch::cat(slots, 0).unsqueeze(0));
   const torch::Tensor out = encoder_->forward(seq.transpose(0, 1), {}, torch::cat(ignore, 1));  // [S, B, d]
   const torch::Tensor f = output_proj_->forward(out.slice(0, out.size(0) - frames).transpose(0, 1));
-  if (!config_.input_skip) return f;
+  if (!config_.any_skip()) return f;
   const torch::Tensor steps = timesteps.to(torch::kCPU, torch::kInt64).contiguous();
   std::vector<float> a, b;
   for (int64_t i = 0; i < batch; ++i) {

@@ -28,7 +28,16 @@ struct DenoiserConfig {
   // noise is then free, where a plain x0 network has to learn it (docs/QUALITY.md). Uses the
   // 1000-step cosine schedule every sampler here runs on. Off by default (the paper's Eq. 7).
   bool input_skip = false;
+  // > 0: the Wiener blend instead, x0_hat = c (x_t / sqrt(abar_t)) + (1 - c) F with
+  // c = sd^2 / (sigma_t^2 + sd^2), sigma_t^2 = (1 - abar_t) / abar_t, sd = skip_data_std: the
+  // posterior mean of x_0 ~ N(F, sd^2) seen through the noise. F stays an x0 prediction where the
+  // noise is high (c ~ 0; the paper's network, so its weights carry over), and x_t passes through
+  // where the noise is below sd. sd is the spread of x_0 around what the conditions predict, in
+  // normalised feature units (the shipped x0 network's error floor is 0.04-0.06 = sd^2). Not with
+  // input_skip; 0 = off.
+  double skip_data_std = 0.0;
   static constexpr int kSkipTimesteps = 1000;
+  bool any_skip() const { return input_skip || skip_data_std > 0; }
 
   nlohmann::json to_json() const;
   // Throws BadInput on bad values and unknown keys (keys starting with '_' are comments);
@@ -46,7 +55,7 @@ class DenoiserImpl : public torch::nn::Module {
   // x_t [B, T, D]; timesteps [B] int64; text_emb [B, text_dim] (zeros = unconditional);
   // past [B, h, D] or undefined; has_past [B] bool or undefined (all true when past is given);
   // frame_mask [B, T] bool, true = real frame, or undefined (all real). Returns x0_hat [B, T, D]
-  // (with input_skip, sqrt(abar_t) x_t + sqrt(1 - abar_t) times the network's output)
+  // (with input_skip or skip_data_std, the network's output mixed with x_t as in the config)
   // (values at padding frames are meaningless). With past_frames = 0 (MDM) past is ignored.
   // A row's output does not depend on padding frames, on its past when has_past is false, nor on
   // the other rows of the batch. Throws BadInput for shapes that do not fit the config (e.g. T
@@ -64,7 +73,7 @@ class DenoiserImpl : public torch::nn::Module {
   torch::nn::Linear past_proj_{nullptr};
   torch::nn::Sequential time_mlp_{nullptr};
   torch::Tensor separator_, positions_;
-  std::vector<float> skip_x_, skip_f_;  // input_skip: sqrt(abar_t), sqrt(1 - abar_t) per timestep
+  std::vector<float> skip_x_, skip_f_;  // per timestep: x0_hat = skip_x_[t] x_t + skip_f_[t] F
   torch::nn::Dropout dropout_{nullptr};
   torch::nn::TransformerEncoder encoder_{nullptr};
 

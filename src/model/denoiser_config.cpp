@@ -1,4 +1,5 @@
 // DenoiserConfig <-> JSON, with the checks that keep nonsense sizes out of the network.
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -33,6 +34,7 @@ nlohmann::json DenoiserConfig::to_json() const {
                       {"ff_dim", ff_dim},           {"num_layers", num_layers}, {"dropout", dropout},
                       {"past_frames", past_frames}, {"text_dim", text_dim},     {"max_frames", max_frames}};
   if (input_skip) j["input_skip"] = true;  // absent = the paper's x0 network, as in older files
+  if (skip_data_std > 0) j["skip_data_std"] = skip_data_std;
   return j;
 }
 
@@ -62,7 +64,9 @@ DenoiserConfig DenoiserConfig::from_json(const nlohmann::json& j, const std::str
     else if (key == "input_skip") {
       check_input(v.is_boolean(), where, "\"input_skip\" must be true or false, got " + v.dump());
       c.input_skip = v.get<bool>();
-    } else
+    } else if (key == "skip_data_std")
+      c.skip_data_std = read_double(v, where, key);
+    else
       fail_input(where, "unknown key \"" + key + "\"");
   }
   c.validate(where);
@@ -97,6 +101,9 @@ void DenoiserConfig::validate(const std::string& where) const {
   check_range(past_frames, 0, 1024, where, "past_frames");
   check_range(text_dim, 1, 1 << 16, where, "text_dim");
   check_range(max_frames, 1, 1 << 16, where, "max_frames");
+  check_input(std::isfinite(skip_data_std) && skip_data_std >= 0.0 && skip_data_std <= 10.0, where,
+              "skip_data_std = " + std::to_string(skip_data_std) + " is outside [0, 10] (0 = off)");
+  check_input(!(input_skip && skip_data_std > 0), where, "input_skip and skip_data_std are two skips: choose one");
 }
 
 }  // namespace pcmdm

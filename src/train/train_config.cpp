@@ -262,11 +262,13 @@ std::string resume_conflict(const RunConfig& stored, const RunConfig& resumed) {
   }
   const nlohmann::json data_a = {{"fingerprint", stored.data.value("fingerprint", "")}},
                        data_b = {{"fingerprint", resumed.data.value("fingerprint", "")}};
-  // The input skip changes what the same weights compute, not their shapes: switching it on is a
+  // An input skip changes what the same weights compute, not their shapes: switching it on is a
   // fine-tuning branch too.
   nlohmann::json net_a = stored.denoiser.to_json(), net_b = resumed.denoiser.to_json();
-  net_a.erase("input_skip");
-  net_b.erase("input_skip");
+  for (const char* skip_key : {"input_skip", "skip_data_std"}) {
+    net_a.erase(skip_key);
+    net_b.erase(skip_key);
+  }
   for (const auto& d : {differs(net_a, net_b, "denoiser config"),
                         differs(stored.text_encoder.to_json(), resumed.text_encoder.to_json(), "text encoder config"),
                         differs(a, b, "training option"), differs(data_a, data_b, "data set")})

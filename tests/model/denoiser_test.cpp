@@ -249,5 +249,52 @@ TEST(Denoiser, InputSkipIsOffByDefaultAndWrittenOnlyWhenOn) {
   EXPECT_THROW(DenoiserConfig::from_json(bad), Error);
 }
 
+// The Wiener blend: x0_hat = c x_t / sqrt(abar) + (1 - c) F, c = sd^2 / (sigma^2 + sd^2); F is the
+// same weights' plain output, so at high noise the blend is the x0 network and at low noise x_t.
+TEST(Denoiser, SkipDataStdBlendsXtByTheNoiseToDataRatio) {
+  torch::NoGradGuard no_grad;
+  Denoiser plain = make_eval_model();
+  DenoiserConfig c = small_config();
+  c.skip_data_std = 0.2;
+  Denoiser blend(c);
+  blend->to(test_device());
+  blend->eval();
+  auto from = plain->named_parameters(true), to = blend->named_parameters(true);
+  for (const auto& p : from) to[p.key()].copy_(p.value());
+  const torch::Tensor x_t = randn({4, 9, kD}), text = randn({4, kText}), past = randn({4, kPast, kD});
+  const torch::Tensor t = steps({0, 100, 500, 999});
+  const torch::Tensor f = plain->forward(x_t, t, text, past), out = blend->forward(x_t, t, text, past);
+  const Schedule s = make_schedule(cosine_betas(1000));
+  std::vector<double> weight_on_xt;
+  for (int64_t row = 0; row < 4; ++row) {
+    const double abar = s.alphas_cumprod[size_t(t[row].item<int64_t>())];
+    const double sigma2 = (1.0 - abar) / abar, w = 0.04 / (sigma2 + 0.04);
+    weight_on_xt.push_back(w);
+    const torch::Tensor expected = w * x_t[row] / std::sqrt(abar) + (1.0 - w) * f[row];
+    EXPECT_LT(max_abs(out[row] - expected), kSame) << "row " << row;
+  }
+  EXPECT_GT(weight_on_xt[0], 0.99);  // t = 0: x_t itself
+  EXPECT_LT(weight_on_xt[2], 0.05);  // t = 500: sigma = 1 >> sd, nearly the x0 network
+  EXPECT_LT(max_abs(out[3] - f[3]), 1e-3 * (1.0 + max_abs(f[3])) + 1e-3 * max_abs(x_t[3]));
+  EXPECT_THROW(blend->forward(x_t, steps({0, 1, 2, 1000}), text, past), Error);
+  EXPECT_EQ(plain->named_buffers(true).size(), blend->named_buffers(true).size());
+}
+
+TEST(Denoiser, SkipDataStdIsCheckedAndWrittenOnlyWhenOn) {
+  DenoiserConfig c = small_config();
+  EXPECT_EQ(c.skip_data_std, 0.0);
+  EXPECT_FALSE(c.to_json().contains("skip_data_std"));
+  c.skip_data_std = 0.22;
+  EXPECT_DOUBLE_EQ(DenoiserConfig::from_json(c.to_json()).skip_data_std, 0.22);
+  nlohmann::json bad = c.to_json();
+  bad["skip_data_std"] = -0.1;
+  EXPECT_THROW(DenoiserConfig::from_json(bad), Error);
+  bad["skip_data_std"] = "0.2";
+  EXPECT_THROW(DenoiserConfig::from_json(bad), Error);
+  bad = c.to_json();
+  bad["input_skip"] = true;  // two skips at once
+  EXPECT_THROW(DenoiserConfig::from_json(bad), Error);
+}
+
 }  // namespace
 }  // namespace pcmdm

@@ -70,6 +70,11 @@ TEST(TrainConfig, ASectionOverridesOnlyTheKeysItNames) {
   EXPECT_EQ(resume_conflict(stored, skipped), "");
   const RunConfig skip_file = apply_config_file(stored, {{"denoiser", {{"input_skip", true}}}}, "c.json");
   EXPECT_TRUE(skip_file.denoiser.input_skip);
+  RunConfig blended = stored;  // likewise the Wiener blend
+  blended.denoiser.skip_data_std = 0.22;
+  EXPECT_EQ(resume_conflict(stored, blended), "");
+  EXPECT_DOUBLE_EQ(apply_config_file(stored, {{"denoiser", {{"skip_data_std", 0.22}}}}, "c.json").denoiser.skip_data_std,
+                   0.22);
   RunConfig wider = stored;  // where a shape change is not
   wider.denoiser.ff_dim *= 2;
   EXPECT_NE(resume_conflict(stored, wider).find("ff_dim"), std::string::npos);

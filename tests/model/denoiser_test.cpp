@@ -210,17 +210,24 @@ TEST(Denoiser, TinyModelOverfitsOneMapping) {
   EXPECT_LT(last, first / 10.0) << "loss " << first << " -> " << last;
 }
 
+// A network built from `c` holding `plain`'s weights, in eval mode: the skips change what the same
+// weights compute, not the weights.
+Denoiser with_weights_of(Denoiser& plain, const DenoiserConfig& c) {
+  Denoiser out(c);
+  out->to(test_device());
+  out->eval();
+  auto from = plain->named_parameters(true), to = out->named_parameters(true);
+  for (const auto& p : from) to[p.key()].copy_(p.value());
+  return out;
+}
+
 // input_skip: x0_hat = sqrt(abar_t) x_t + sqrt(1 - abar_t) F with F the same weights' plain output.
 TEST(Denoiser, InputSkipMixesXtIntoTheSameWeightsOutput) {
   torch::NoGradGuard no_grad;
   Denoiser plain = make_eval_model();
   DenoiserConfig c = small_config();
   c.input_skip = true;
-  Denoiser skip(c);
-  skip->to(test_device());
-  skip->eval();
-  auto from = plain->named_parameters(true), to = skip->named_parameters(true);
-  for (const auto& p : from) to[p.key()].copy_(p.value());
+  Denoiser skip = with_weights_of(plain, c);
   const torch::Tensor x_t = randn({3, 9, kD}), text = randn({3, kText}), past = randn({3, kPast, kD});
   const torch::Tensor t = steps({0, 500, 999});
   const torch::Tensor f = plain->forward(x_t, t, text, past), out = skip->forward(x_t, t, text, past);
@@ -256,11 +263,7 @@ TEST(Denoiser, SkipDataStdBlendsXtByTheNoiseToDataRatio) {
   Denoiser plain = make_eval_model();
   DenoiserConfig c = small_config();
   c.skip_data_std = 0.2;
-  Denoiser blend(c);
-  blend->to(test_device());
-  blend->eval();
-  auto from = plain->named_parameters(true), to = blend->named_parameters(true);
-  for (const auto& p : from) to[p.key()].copy_(p.value());
+  Denoiser blend = with_weights_of(plain, c);
   const torch::Tensor x_t = randn({4, 9, kD}), text = randn({4, kText}), past = randn({4, kPast, kD});
   const torch::Tensor t = steps({0, 100, 500, 999});
   const torch::Tensor f = plain->forward(x_t, t, text, past), out = blend->forward(x_t, t, text, past);

@@ -179,6 +179,9 @@ void run_train(const TrainArgs& a) {
     if (!quiet) std::fprintf(stderr, "%s\n", line.c_str());
   };
   if (a.resume) {
+    // Refused before resume() rewrites anything in the run folder.
+    check_input(!a.restart_ema || trainer->has_ema(), a.out,
+                "--restart-ema: the run keeps no moving average of the weights (ema_decay 0)");
     trainer->resume(say);
     if (a.restart_ema) {
       trainer->restart_ema();

@@ -132,6 +132,7 @@ int main(int argc, char** argv) {
     std::printf("\n");
     std::vector<std::vector<double>> gains(levels.size(), std::vector<double>(periods.size()));
     std::vector<double> mse_model, mse_copy;
+  std::vector<std::vector<double>> group_mse;  // root height, root planar velocity, root rotation, joints
     torch::manual_seed(7);
     const torch::Tensor u = torch::randn({1, 1, D});
     for (size_t li = 0; li < levels.size(); ++li) {
@@ -142,6 +143,9 @@ int main(int argc, char** argv) {
       const torch::Tensor base = model.denoiser->forward(x_t, steps_t, text, past, has_past);
       const double ac = full.schedule().alphas_cumprod[size_t(t)];
       mse_model.push_back((base - x0).pow(2).mean().item<double>());
+      const torch::Tensor per_feature = (base - x0).pow(2).mean(std::vector<int64_t>{0, 1});  // [D]
+      group_mse.push_back({per_feature[0].item<double>(), per_feature.slice(0, 1, 3).mean().item<double>(),
+                           per_feature.slice(0, 3, 9).mean().item<double>(), per_feature.slice(0, 9).mean().item<double>()});
       mse_copy.push_back((x_t / std::sqrt(ac) - x0).pow(2).mean().item<double>());
       std::printf("%4d  ", t);
       for (size_t pi = 0; pi < periods.size(); ++pi) {
@@ -161,7 +165,10 @@ int main(int argc, char** argv) {
     }
     std::printf("\nx0 MSE at each level: the model's x0_hat, and x_t / sqrt(abar_t) (copying the input):\n");
     for (size_t li = 0; li < levels.size(); ++li)
-      std::printf("  t = %3d: model %.4f, copy %.4f\n", levels[li], mse_model[li], mse_copy[li]);
+      std::printf("  t = %3d: model %.4f, copy %.4f  (model by part: root height %.4f, root velocity %.4f, "
+                  "root rotation %.4f, joints %.4f)\n",
+                  levels[li], mse_model[li], mse_copy[li], group_mse[li][0], group_mse[li][1], group_mse[li][2],
+                  group_mse[li][3]);
     // log of the product of a_P over the 1000-step chain, gains interpolated between the levels.
     std::printf(
         "\nlog10 of the growth of a period-P pattern over the whole 1000-step chain (0 = kept, < 0 = removed):\n");

@@ -3,7 +3,8 @@
 //   slots 1..h: W_past X^h_i, slot h+1: separator (the Past Encoder; absent when h = 0)
 //   slots h+2..: W_in x_t^j                      (frames, always from slot h+2)
 // with a sinusoidal position added per slot, returning x0_hat = W_out(encoder(...)) per frame,
-// or with input_skip x0_hat = sqrt(abar_t) x_t + sqrt(1 - abar_t) W_out(encoder(...)).
+// or with input_skip x0_hat = sqrt(abar_t) x_t + sqrt(1 - abar_t) W_out(encoder(...)), or the
+// Wiener blend x0_hat = F + G_w * (c (x_t / sqrt(abar_t) - F)) (G_w = 1 unless skip_smooth_frames).
 #include <cmath>
 
 #include "diffusion/gaussian_diffusion.h"
@@ -29,6 +30,23 @@ std::string shape_of(const torch::Tensor& t) {
   return s + "]";
 }
 
+// G_w * r over frames with each row's own width per feature, w [B, D] (0 = r itself), normalised
+// by the kernel's mass on real frames, so that the ends of a clip and its padding do not pull
+// toward zero.
+torch::Tensor smooth_over_frames(const torch::Tensor& r, const torch::Tensor& width, const torch::Tensor& real,
+                                 int64_t radius) {
+  const int64_t batch = r.size(0), frames = r.size(1), dim = r.size(2);
+  const torch::Tensor offsets = torch::arange(-radius, radius + 1, r.options());
+  const torch::Tensor kernel =  // [B * D, 1, K]
+      torch::exp(-0.5 * (offsets.view({1, 1, -1}) / width.clamp_min(1e-3).unsqueeze(-1)).square()).view({batch * dim, 1, -1});
+  const torch::Tensor m = real.to(r.scalar_type());  // [B, T]
+  const torch::Tensor rows = (r * m.unsqueeze(-1)).transpose(1, 2).reshape({1, batch * dim, frames});
+  const torch::Tensor masks = m.unsqueeze(1).expand({batch, dim, frames}).reshape({1, batch * dim, frames});
+  const torch::Tensor sum = torch::conv1d(rows, kernel, {}, 1, radius, 1, batch * dim);
+  const torch::Tensor mass = torch::conv1d(masks, kernel, {}, 1, radius, 1, batch * dim);
+  return (sum / mass.clamp_min(1e-6)).view({batch, dim, frames}).transpose(1, 2);
+}
+
 }  // namespace
 
 DenoiserImpl::DenoiserImpl(const DenoiserConfig& config) : config_(config) {
@@ -52,20 +70,43 @@ DenoiserImpl::DenoiserImpl(const DenoiserConfig& config) : config_(config) {
   encoder_ =
       register_module("encoder", nn::TransformerEncoder(nn::TransformerEncoderOptions(layer, config_.num_layers)));
   output_proj_ = register_module("output_proj", nn::Linear(d, config_.feature_dim));
-  if (config_.any_skip()) {  // plain numbers, not buffers: the weights file is the same either way
+  if (config_.any_skip()) {
     const Schedule schedule = make_schedule(cosine_betas(DenoiserConfig::kSkipTimesteps));
     const double sd2 = config_.skip_data_std * config_.skip_data_std;
+    std::vector<float> table;  // [timestep][a, b, w][feature]
     for (const double abar : schedule.alphas_cumprod) {
-      if (config_.input_skip) {
-        skip_x_.push_back(float(std::sqrt(abar)));
-        skip_f_.push_back(float(std::sqrt(1.0 - abar)));
-      } else {  // the Wiener blend: c on x_t / sqrt(abar_t), 1 - c on F
-        const double c = sd2 / ((1.0 - abar) / abar + sd2);
-        skip_x_.push_back(float(c / std::sqrt(abar)));
-        skip_f_.push_back(float(1.0 - c));
+      const double sigma2 = (1.0 - abar) / abar;
+      std::vector<float> a, b, w;
+      for (int d = 0; d < config_.feature_dim; ++d) {
+        if (config_.input_skip) {
+          a.push_back(float(std::sqrt(abar))), b.push_back(float(std::sqrt(1.0 - abar))), w.push_back(0.0f);
+          continue;
+        }
+        // The Wiener blend: c on x_t / sqrt(abar_t), 1 - c on F, with the feature's own sd.
+        const double sd = d < 3 && config_.skip_root_data_std > 0 ? config_.skip_root_data_std : config_.skip_data_std;
+        const double c = sd * sd / (sigma2 + sd * sd);
+        a.push_back(float(c / std::sqrt(abar))), b.push_back(float(1.0 - c));
+        w.push_back(float(config_.skip_smooth_frames * std::sqrt(sigma2 / (sigma2 + sd * sd))));
       }
+      for (const auto* row : {&a, &b, &w}) table.insert(table.end(), row->begin(), row->end());
     }
+    skip_table_ = torch::tensor(table).view({DenoiserConfig::kSkipTimesteps, 3, config_.feature_dim});
   }
+}
+
+// Each row's (a, b, w) per feature [B, 3, D]. Timesteps are checked where they already are on the host; on an
+// accelerator they are clamped instead, as reading them back would stall every step.
+torch::Tensor DenoiserImpl::skip_coefficients(const torch::Tensor& timesteps, const torch::Device& device) {
+  if (skip_table_.device() != device) skip_table_ = skip_table_.to(device);
+  torch::Tensor t = timesteps.to(torch::kInt64);
+  if (t.device().is_cpu()) {
+    const int64_t lo = t.min().item<int64_t>(), hi = t.max().item<int64_t>();
+    for (const int64_t v : {lo, hi})
+      check_input(v >= 0 && v < DenoiserConfig::kSkipTimesteps, "denoiser",
+                  "timestep " + std::to_string(v) + " is outside the input skip's 0.." +
+                      std::to_string(DenoiserConfig::kSkipTimesteps - 1));
+  }
+  return skip_table_.index_select(0, t.to(device).clamp(0, DenoiserConfig::kSkipTimesteps - 1));
 }
 
 // z_t = embed(t) + proj(text): MDM's TimestepEmbedder (sinusoid -> Linear, SiLU, Linear).
@@ -105,17 +146,11 @@ torch::Tensor DenoiserImpl::forward(const torch::Tensor& x_t, const torch::Tenso
   const torch::Tensor out = encoder_->forward(seq.transpose(0, 1), {}, torch::cat(ignore, 1));  // [S, B, d]
   const torch::Tensor f = output_proj_->forward(out.slice(0, out.size(0) - frames).transpose(0, 1));
   if (!config_.any_skip()) return f;
-  const torch::Tensor steps = timesteps.to(torch::kCPU, torch::kInt64).contiguous();
-  std::vector<float> a, b;
-  for (int64_t i = 0; i < batch; ++i) {
-    const int64_t t = steps[i].item<int64_t>();
-    check_input(t >= 0 && t < DenoiserConfig::kSkipTimesteps, "denoiser",
-                "timestep " + std::to_string(t) + " is outside the input skip's 0.." +
-                    std::to_string(DenoiserConfig::kSkipTimesteps - 1));
-    a.push_back(skip_x_[size_t(t)]), b.push_back(skip_f_[size_t(t)]);
-  }
-  const auto opts = f.options();
-  return torch::tensor(a).to(opts).view({batch, 1, 1}) * x + torch::tensor(b).to(opts).view({batch, 1, 1}) * f;
+  const torch::Tensor k = skip_coefficients(timesteps, f.device()).to(f.scalar_type());  // [B, 3, D]
+  const torch::Tensor a = k.select(1, 0).unsqueeze(1), b = k.select(1, 1).unsqueeze(1);
+  if (config_.skip_smooth_frames == 0.0) return a * x + b * f;
+  const int64_t radius = int64_t(std::ceil(3.0 * config_.skip_smooth_frames));
+  return f + smooth_over_frames(a * x - (1.0 - b) * f, k.select(1, 2), real, radius);
 }
 
 void DenoiserImpl::check_inputs(const torch::Tensor& x_t, const torch::Tensor& timesteps, const torch::Tensor& text_emb,

@@ -36,6 +36,15 @@ struct DenoiserConfig {
   // normalised feature units (the shipped x0 network's error floor is 0.04-0.06 = sd^2). Not with
   // input_skip; 0 = off.
   double skip_data_std = 0.0;
+  // > 0 (with skip_data_std): the blend's correction low-passed over frames, x0_hat = F +
+  // G_w * (c (x_t / sqrt(abar_t) - F)), G_w a Gaussian of w = skip_smooth_frames sigma_t /
+  // sqrt(sigma_t^2 + sd^2) frames (normalised over the real frames): x_t's slow part passes, its
+  // frame-to-frame noise does not, and the more noise, the lower the cut (docs/MODEL.md). 0 = off.
+  double skip_smooth_frames = 0.0;
+  // > 0 (with skip_data_std): the blend's sd for the 3 root features instead (height and planar
+  // velocity, motion/features.h), where the x0 network is surer than on the joints and x_t's noise
+  // would be walked as drift. 0 = skip_data_std for every feature.
+  double skip_root_data_std = 0.0;
   static constexpr int kSkipTimesteps = 1000;
   bool any_skip() const { return input_skip || skip_data_std > 0; }
 
@@ -73,10 +82,14 @@ class DenoiserImpl : public torch::nn::Module {
   torch::nn::Linear past_proj_{nullptr};
   torch::nn::Sequential time_mlp_{nullptr};
   torch::Tensor separator_, positions_;
-  std::vector<float> skip_x_, skip_f_;  // per timestep: x0_hat = skip_x_[t] x_t + skip_f_[t] F
+  // [kSkipTimesteps, 3, feature_dim]: per timestep and feature a, b, w with x0_hat = a x_t + b F, or F + G_w * (a x_t - (1 - b) F)
+  // when smoothing. Not a buffer (the weights file is the same either way); kept on the device of
+  // the last call so that a step reads its coefficients without a host sync.
+  torch::Tensor skip_table_;
   torch::nn::Dropout dropout_{nullptr};
   torch::nn::TransformerEncoder encoder_{nullptr};
 
+  torch::Tensor skip_coefficients(const torch::Tensor& timesteps, const torch::Device& device);
   torch::Tensor condition_token(const torch::Tensor& timesteps, const torch::Tensor& text_emb);
   void check_inputs(const torch::Tensor& x_t, const torch::Tensor& timesteps, const torch::Tensor& text_emb,
                     const torch::Tensor& past, const torch::Tensor& has_past, const torch::Tensor& frame_mask) const;

@@ -35,6 +35,8 @@ nlohmann::json DenoiserConfig::to_json() const {
                       {"past_frames", past_frames}, {"text_dim", text_dim},     {"max_frames", max_frames}};
   if (input_skip) j["input_skip"] = true;  // absent = the paper's x0 network, as in older files
   if (skip_data_std > 0) j["skip_data_std"] = skip_data_std;
+  if (skip_smooth_frames > 0) j["skip_smooth_frames"] = skip_smooth_frames;
+  if (skip_root_data_std > 0) j["skip_root_data_std"] = skip_root_data_std;
   return j;
 }
 
@@ -66,6 +68,10 @@ DenoiserConfig DenoiserConfig::from_json(const nlohmann::json& j, const std::str
       c.input_skip = v.get<bool>();
     } else if (key == "skip_data_std")
       c.skip_data_std = read_double(v, where, key);
+    else if (key == "skip_smooth_frames")
+      c.skip_smooth_frames = read_double(v, where, key);
+    else if (key == "skip_root_data_std")
+      c.skip_root_data_std = read_double(v, where, key);
     else
       fail_input(where, "unknown key \"" + key + "\"");
   }
@@ -104,6 +110,14 @@ void DenoiserConfig::validate(const std::string& where) const {
   check_input(std::isfinite(skip_data_std) && skip_data_std >= 0.0 && skip_data_std <= 10.0, where,
               "skip_data_std = " + std::to_string(skip_data_std) + " is outside [0, 10] (0 = off)");
   check_input(!(input_skip && skip_data_std > 0), where, "input_skip and skip_data_std are two skips: choose one");
+  check_input(std::isfinite(skip_smooth_frames) && skip_smooth_frames >= 0.0 && skip_smooth_frames <= 30.0, where,
+              "skip_smooth_frames = " + std::to_string(skip_smooth_frames) + " is outside [0, 30] (0 = off)");
+  check_input(skip_smooth_frames == 0.0 || skip_data_std > 0, where,
+              "skip_smooth_frames smooths the Wiener blend: it needs skip_data_std > 0");
+  check_input(std::isfinite(skip_root_data_std) && skip_root_data_std >= 0.0 && skip_root_data_std <= 10.0, where,
+              "skip_root_data_std = " + std::to_string(skip_root_data_std) + " is outside [0, 10] (0 = off)");
+  check_input(skip_root_data_std == 0.0 || (skip_data_std > 0 && feature_dim > 3), where,
+              "skip_root_data_std is the Wiener blend's sd for the root features: it needs skip_data_std > 0");
 }
 
 }  // namespace pcmdm

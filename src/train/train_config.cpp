@@ -265,7 +265,7 @@ std::string resume_conflict(const RunConfig& stored, const RunConfig& resumed) {
   // An input skip changes what the same weights compute, not their shapes: switching it on is a
   // fine-tuning branch too.
   nlohmann::json net_a = stored.denoiser.to_json(), net_b = resumed.denoiser.to_json();
-  for (const char* skip_key : {"input_skip", "skip_data_std"}) {
+  for (const char* skip_key : {"input_skip", "skip_data_std", "skip_smooth_frames", "skip_root_data_std"}) {
     net_a.erase(skip_key);
     net_b.erase(skip_key);
   }

@@ -283,6 +283,107 @@ TEST(Denoiser, SkipDataStdBlendsXtByTheNoiseToDataRatio) {
   EXPECT_EQ(plain->named_buffers(true).size(), blend->named_buffers(true).size());
 }
 
+// The smoothed blend, against a plain loop: x0_hat = F + G_w * (c (x_t / sqrt(abar) - F)), G_w a
+// Gaussian of w = W sigma / sqrt(sigma^2 + sd^2) frames cut at 3 W, normalised over real frames,
+// with the root's own sd on features 0..2.
+TEST(Denoiser, SkipSmoothFramesLowPassesTheBlendsCorrectionOverRealFrames) {
+  torch::NoGradGuard no_grad;
+  Denoiser plain = make_eval_model();
+  DenoiserConfig c = small_config();
+  c.skip_data_std = 0.3;
+  c.skip_root_data_std = 0.1;
+  c.skip_smooth_frames = 2.0;
+  Denoiser smooth = with_weights_of(plain, c);
+  const int64_t frames = 15;
+  const torch::Tensor x_t = randn({3, frames, kD}), text = randn({3, kText}), past = randn({3, kPast, kD});
+  const torch::Tensor t = steps({0, 60, 400});
+  const torch::Tensor mask = torch::ones({3, frames}).to(torch::kBool).to(test_device());
+  mask[1].slice(0, 11).fill_(false);  // row 1: 11 real frames
+  const torch::Tensor f = plain->forward(x_t, t, text, past, {}, mask).cpu().to(torch::kFloat64);
+  const torch::Tensor out = smooth->forward(x_t, t, text, past, {}, mask).cpu().to(torch::kFloat64);
+  const torch::Tensor x = x_t.cpu().to(torch::kFloat64);
+  const Schedule s = make_schedule(cosine_betas(1000));
+  const int radius = 6;  // ceil(3 W)
+  for (int64_t row = 0; row < 3; ++row) {
+    const double abar = s.alphas_cumprod[size_t(t[row].item<int64_t>())];
+    const double sigma2 = (1.0 - abar) / abar;
+    const int64_t real = row == 1 ? 11 : frames;
+    for (int64_t d = 0; d < kD; ++d) {
+      const double sd2 = d < 3 ? 0.01 : 0.09, w_on_xt = sd2 / (sigma2 + sd2);
+      const double width = 2.0 * std::sqrt(sigma2 / (sigma2 + sd2));
+      for (int64_t i = 0; i < real; ++i) {
+        double sum = 0, mass = 0;
+        for (int64_t j = std::max<int64_t>(0, i - radius); j <= std::min<int64_t>(real - 1, i + radius); ++j) {
+          const double k = std::exp(-0.5 * double((i - j) * (i - j)) / std::max(width * width, 1e-6));
+          sum += k * w_on_xt * (x[row][j][d].item<double>() / std::sqrt(abar) - f[row][j][d].item<double>());
+          mass += k;
+        }
+        EXPECT_NEAR(out[row][i][d].item<double>(), f[row][i][d].item<double>() + sum / mass,
+                    kSame * (1.0 + max_abs(x[row])))
+            << "row " << row << " frame " << i << " feature " << d;
+      }
+    }
+  }
+  // t = 0: sigma ~ 0.006, w ~ 0.04 frames, so nothing is smoothed and the output is x_t itself.
+  EXPECT_LT(max_abs(out[0].slice(1, 3) - x[0].slice(1, 3)), 0.01 * (1.0 + max_abs(x[0])));
+  EXPECT_EQ(plain->named_buffers(true).size(), smooth->named_buffers(true).size());
+}
+
+// What the smoothing is for: a frame-to-frame zigzag added to x_t at low noise reaches x0_hat
+// through the plain blend (c ~ 0.9 at t = 50) and hardly at all through the smoothed one, while a
+// slow pattern passes both alike.
+TEST(Denoiser, SkipSmoothFramesRemovesAZigzagAndKeepsASlowPattern) {
+  torch::NoGradGuard no_grad;
+  Denoiser plain = make_eval_model();
+  DenoiserConfig c = small_config();
+  c.skip_data_std = 0.3;
+  Denoiser blend = with_weights_of(plain, c);
+  c.skip_smooth_frames = 3.0;
+  Denoiser smooth = with_weights_of(plain, c);
+  const int64_t frames = 40;
+  const torch::Tensor x_t = randn({1, frames, kD}), text = randn({1, kText}), past = randn({1, kPast, kD});
+  const torch::Tensor t = steps({50});
+  const torch::Tensor n = torch::arange(frames, torch::kFloat64);
+  auto gain = [&](Denoiser& m, const torch::Tensor& pattern) {
+    const torch::Tensor e = (0.01 * pattern).view({1, frames, 1}).expand({1, frames, kD}).to(torch::kFloat32);
+    const torch::Tensor d = (m->forward(x_t + e.to(test_device()), t, text, past) - m->forward(x_t, t, text, past));
+    return (d.cpu().to(torch::kFloat64) * e.to(torch::kFloat64)).sum().item<double>() /
+           e.to(torch::kFloat64).square().sum().item<double>();
+  };
+  const torch::Tensor zigzag = 1.0 - 2.0 * torch::remainder(n, 2.0);          // period 2
+  const torch::Tensor slow = torch::sin(n * (2.0 * M_PI / 40.0));             // period 40
+  EXPECT_GT(gain(blend, zigzag), 0.7);
+  EXPECT_LT(gain(smooth, zigzag), 0.05 + std::abs(gain(plain, zigzag)));
+  EXPECT_GT(gain(smooth, slow), 0.8 * gain(blend, slow));
+}
+
+TEST(Denoiser, SkipSmoothFramesIsCheckedAndWrittenOnlyWhenOn) {
+  DenoiserConfig c = small_config();
+  EXPECT_EQ(c.skip_smooth_frames, 0.0);
+  c.skip_data_std = 0.3;
+  EXPECT_FALSE(c.to_json().contains("skip_smooth_frames"));
+  c.skip_smooth_frames = 3;
+  EXPECT_DOUBLE_EQ(DenoiserConfig::from_json(c.to_json()).skip_smooth_frames, 3.0);
+  nlohmann::json bad = c.to_json();
+  bad["skip_smooth_frames"] = -1;
+  EXPECT_THROW(DenoiserConfig::from_json(bad), Error);
+  bad["skip_smooth_frames"] = 31;
+  EXPECT_THROW(DenoiserConfig::from_json(bad), Error);
+  bad = c.to_json();
+  bad.erase("skip_data_std");  // it smooths the blend: alone it is refused
+  EXPECT_THROW(DenoiserConfig::from_json(bad), Error);
+  EXPECT_FALSE(c.to_json().contains("skip_root_data_std"));  // the root's own sd, likewise
+  c.skip_root_data_std = 0.1;
+  EXPECT_DOUBLE_EQ(DenoiserConfig::from_json(c.to_json()).skip_root_data_std, 0.1);
+  bad = c.to_json();
+  bad["skip_root_data_std"] = -0.1;
+  EXPECT_THROW(DenoiserConfig::from_json(bad), Error);
+  bad = c.to_json();
+  bad.erase("skip_data_std");
+  bad.erase("skip_smooth_frames");
+  EXPECT_THROW(DenoiserConfig::from_json(bad), Error);
+}
+
 TEST(Denoiser, SkipDataStdIsCheckedAndWrittenOnlyWhenOn) {
   DenoiserConfig c = small_config();
   EXPECT_EQ(c.skip_data_std, 0.0);

@@ -75,6 +75,8 @@ TEST(TrainConfig, ASectionOverridesOnlyTheKeysItNames) {
   EXPECT_EQ(resume_conflict(stored, blended), "");
   EXPECT_DOUBLE_EQ(apply_config_file(stored, {{"denoiser", {{"skip_data_std", 0.22}}}}, "c.json").denoiser.skip_data_std,
                    0.22);
+  blended.denoiser.skip_smooth_frames = 3;  // and its smoothing
+  EXPECT_EQ(resume_conflict(stored, blended), "");
   RunConfig wider = stored;  // where a shape change is not
   wider.denoiser.ff_dim *= 2;
   EXPECT_NE(resume_conflict(stored, wider).find("ff_dim"), std::string::npos);

@@ -33,6 +33,9 @@ json model_card(const MotionModel& model) {
   card["architecture"] = c.past_frames > 0 ? "pcmdm" : "mdm";
   card["denoiser"] = {{"latent_dim", c.latent_dim}, {"num_layers", c.num_layers},   {"num_heads", c.num_heads},
                       {"ff_dim", c.ff_dim},         {"past_frames", c.past_frames}, {"feature_dim", c.feature_dim}};
+  const json net = c.to_json();  // the skips, written only when on
+  for (const char* skip : {"input_skip", "skip_data_std", "skip_smooth_frames", "skip_root_data_std"})
+    if (net.contains(skip)) card["denoiser"][skip] = net[skip];
   card["parameters"] = {{"denoiser", parameter_count(*model.denoiser)},
                         {"text_encoder", model.text_module ? parameter_count(*model.text_module) : 0}};
   json text = {{"kind", "other"}};
@@ -87,7 +90,21 @@ std::string model_card_text(const json& card) {
   std::snprintf(buf, sizeof buf, "%s denoiser, latent %d, %d layers, %d heads, FF %d, past frames %d",
                 card["architecture"].get<std::string>().c_str(), d["latent_dim"].get<int>(), d["num_layers"].get<int>(),
                 d["num_heads"].get<int>(), d["ff_dim"].get<int>(), d["past_frames"].get<int>());
-  line("architecture", buf);
+  std::string arch = buf;
+  if (d.value("input_skip", false)) arch += ", input skip";
+  if (d.value("skip_data_std", 0.0) > 0) {
+    std::snprintf(buf, sizeof buf, ", Wiener blend sd %g", d["skip_data_std"].get<double>());
+    arch += buf;
+    if (d.value("skip_root_data_std", 0.0) > 0) {
+      std::snprintf(buf, sizeof buf, " (root %g)", d["skip_root_data_std"].get<double>());
+      arch += buf;
+    }
+    if (d.value("skip_smooth_frames", 0.0) > 0) {
+      std::snprintf(buf, sizeof buf, " smoothed over up to %g frames", d["skip_smooth_frames"].get<double>());
+      arch += buf;
+    }
+  }
+  line("architecture", arch);
   const json& n = card["parameters"];
   std::snprintf(buf, sizeof buf, "%.2f M (denoiser %.2f M, text encoder %.2f M)",
                 (n["denoiser"].get<double>() + n["text_encoder"].get<double>()) / 1e6,

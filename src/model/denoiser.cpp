@@ -72,7 +72,6 @@ DenoiserImpl::DenoiserImpl(const DenoiserConfig& config) : config_(config) {
   output_proj_ = register_module("output_proj", nn::Linear(d, config_.feature_dim));
   if (config_.any_skip()) {
     const Schedule schedule = make_schedule(cosine_betas(DenoiserConfig::kSkipTimesteps));
-    const double sd2 = config_.skip_data_std * config_.skip_data_std;
     std::vector<float> table;  // [timestep][a, b, w][feature]
     for (const double abar : schedule.alphas_cumprod) {
       const double sigma2 = (1.0 - abar) / abar;
@@ -96,8 +95,7 @@ DenoiserImpl::DenoiserImpl(const DenoiserConfig& config) : config_(config) {
 
 // Each row's (a, b, w) per feature [B, 3, D]. Timesteps are checked where they already are on the host; on an
 // accelerator they are clamped instead, as reading them back would stall every step.
-torch::Tensor DenoiserImpl::skip_coefficients(const torch::Tensor& timesteps, const torch::Device& device) {
-  if (skip_table_.device() != device) skip_table_ = skip_table_.to(device);
+torch::Tensor DenoiserImpl::skip_coefficients(const torch::Tensor& timesteps, const torch::Device& device) const {
   torch::Tensor t = timesteps.to(torch::kInt64);
   if (t.device().is_cpu()) {
     const int64_t lo = t.min().item<int64_t>(), hi = t.max().item<int64_t>();
@@ -106,7 +104,17 @@ torch::Tensor DenoiserImpl::skip_coefficients(const torch::Tensor& timesteps, co
                   "timestep " + std::to_string(v) + " is outside the input skip's 0.." +
                       std::to_string(DenoiserConfig::kSkipTimesteps - 1));
   }
-  return skip_table_.index_select(0, t.to(device).clamp(0, DenoiserConfig::kSkipTimesteps - 1));
+  return skip_table_.to(device).index_select(0, t.to(device).clamp(0, DenoiserConfig::kSkipTimesteps - 1));
+}
+
+void DenoiserImpl::to(torch::Device device, torch::Dtype dtype, bool non_blocking) {
+  torch::nn::Module::to(device, dtype, non_blocking);
+  if (skip_table_.defined()) skip_table_ = skip_table_.to(device);
+}
+
+void DenoiserImpl::to(torch::Device device, bool non_blocking) {
+  torch::nn::Module::to(device, non_blocking);
+  if (skip_table_.defined()) skip_table_ = skip_table_.to(device);
 }
 
 // z_t = embed(t) + proj(text): MDM's TimestepEmbedder (sinusoid -> Linear, SiLU, Linear).

@@ -75,6 +75,12 @@ class DenoiserImpl : public torch::nn::Module {
 
   const DenoiserConfig& config() const { return config_; }
 
+  // Module::to, which also moves the skip's coefficient table (not a buffer), so that forward
+  // only reads it and concurrent forwards on one model share it safely.
+  using torch::nn::Module::to;
+  void to(torch::Device device, torch::Dtype dtype, bool non_blocking = false) override;
+  void to(torch::Device device, bool non_blocking = false) override;
+
  private:
   DenoiserConfig config_;
   // submodules are registered in the .cpp
@@ -89,7 +95,7 @@ class DenoiserImpl : public torch::nn::Module {
   torch::nn::Dropout dropout_{nullptr};
   torch::nn::TransformerEncoder encoder_{nullptr};
 
-  torch::Tensor skip_coefficients(const torch::Tensor& timesteps, const torch::Device& device);
+  torch::Tensor skip_coefficients(const torch::Tensor& timesteps, const torch::Device& device) const;
   torch::Tensor condition_token(const torch::Tensor& timesteps, const torch::Tensor& text_emb);
   void check_inputs(const torch::Tensor& x_t, const torch::Tensor& timesteps, const torch::Tensor& text_emb,
                     const torch::Tensor& past, const torch::Tensor& has_past, const torch::Tensor& frame_mask) const;

@@ -27,6 +27,7 @@ struct StreamItem {
 struct Collected {
   std::vector<std::vector<float>> motions;   // whole streams, unnormalised
   std::vector<std::vector<float>> segments;  // mixed: each segment re-canonicalised
+  std::vector<int> segment_position;         // mixed: 0 for a stream's first segment, 1 for its second
   std::vector<double> td, td_aligned;
   std::vector<std::vector<double>> jerk_curves;
   std::vector<std::string> own_texts;  // when set: what the motions are scored against instead
@@ -230,6 +231,7 @@ class Evaluation {
       c.motions.push_back(it.real->features);
       c.own_texts.push_back(it.prompts[0].text);
       c.segments.push_back(it.real->features), c.segments.push_back(it.real2->features);
+      c.segment_position.push_back(0), c.segment_position.push_back(1);
       add_plausibility(c, track_of(*it.real).joints, {0}, {it.real->n_frames()}, {it.prompts[0]});
       add_plausibility(c, track_of(*it.real2).joints, {0}, {it.real2->n_frames()}, {it.prompts[1]});
     }
@@ -248,9 +250,11 @@ class Evaluation {
                const std::vector<int>& n_frames, bool mixed, const std::vector<Prompt>& prompts) {
     c.motions.emplace_back(features.begin(), features.end());
     if (mixed)
-      for (size_t i = 0; i < first_frames.size(); ++i)
+      for (size_t i = 0; i < first_frames.size(); ++i) {
         c.segments.push_back(recanonicalised_segment(data_.skeleton, data_.fps, data_.feature_options, features,
                                                      data_.dim, first_frames[i], n_frames[i]));
+        c.segment_position.push_back(int(std::min<size_t>(i, 1)));
+      }
     const MotionTrack track = motion_track(data_.skeleton, data_.fps, features, data_.dim);
     add_transitions(c, track, first_frames);
     add_plausibility(c, track.joints, first_frames, n_frames, prompts);
@@ -285,6 +289,18 @@ class Evaluation {
     const torch::Tensor emb = ev_.embed_motions(c.motions);
     const torch::Tensor fid_emb = mixed ? ev_.embed_motions(c.segments) : emb;
     if (fid_emb.size(0) >= 2) v["fid"] = frechet_distance(fid_emb, reference_);
+    // Which segment the mixed FID comes from: the first (text alone) or the second (text after
+    // another action's past). Each has half the samples, so compare them with each other.
+    if (mixed) {
+      for (int position : {0, 1}) {
+        std::vector<int64_t> rows;
+        for (size_t i = 0; i < c.segment_position.size(); ++i)
+          if (c.segment_position[i] == position) rows.push_back(int64_t(i));
+        if (rows.size() >= 2)
+          v[position == 0 ? "fid_first" : "fid_second"] =
+              frechet_distance(fid_emb.index_select(0, torch::tensor(rows)), reference_);
+      }
+    }
     // The mixed Real row scores single clips against their own texts.
     const std::vector<std::string>& keys = c.own_texts.empty() ? texts : c.own_texts;
     const torch::Tensor t = c.own_texts.empty() ? text_emb : ev_.embed_texts(c.own_texts);

@@ -83,7 +83,7 @@ TEST(EvalProtocol, EndToEndOnTinyModelsWritesBothTablesForBothStreams) {
                           "| PCMDM + inpainting |", "| PCMDM + compositional |"})
     EXPECT_NE(md.find(row), std::string::npos) << row;
   for (const char* title : {"Stream (a)", "Stream (b)", "### Table 1", "### Table 2", "FID (segments)", "AUJ",
-                            "### Mean root speed per action", "### Body motion per action"})
+                            "### FID by segment", "### Mean root speed per action", "### Body motion per action"})
     EXPECT_NE(md.find(title), std::string::npos) << title;
 
   const nlohmann::json j = nlohmann::json::parse(read_file(out + "/report.json"));
@@ -98,6 +98,14 @@ TEST(EvalProtocol, EndToEndOnTinyModelsWritesBothTablesForBothStreams) {
         EXPECT_TRUE(std::isfinite(row["metrics"][key]["mean"].get<double>()));
       }
   }
+  // Mixed streams split their segment FID by position in the stream; pairs have no segment FID.
+  for (const auto& row : j["streams"]["mixed"]["rows"])
+    for (const char* key : {"fid_first", "fid_second"}) {
+      ASSERT_TRUE(row["metrics"].contains(key)) << row["method"] << " " << key;
+      EXPECT_TRUE(std::isfinite(row["metrics"][key]["mean"].get<double>()));
+      EXPECT_NE(row["metrics"][key]["mean"].get<double>(), row["metrics"]["fid"]["mean"].get<double>());
+    }
+  for (const auto& row : j["streams"]["pairs"]["rows"]) EXPECT_FALSE(row["metrics"].contains("fid_first"));
   // Every row measures the body's motion per action, and the real clips move.
   for (const char* stream : {"pairs", "mixed"})
     for (const auto& row : j["streams"][stream]["rows"]) {

@@ -26,8 +26,8 @@ struct StreamItem {
 // What one method (or the real data) produced in one repetition of one stream kind.
 struct Collected {
   std::vector<std::vector<float>> motions;   // whole streams, unnormalised
-  std::vector<std::vector<float>> segments;  // mixed: each segment re-canonicalised
-  std::vector<int> segment_position;         // mixed: 0 for a stream's first segment, 1 for its second
+  std::vector<std::vector<float>> segments;  // each segment cut out and re-canonicalised
+  std::vector<int> segment_position;         // 0 for a stream's first segment, 1 for its second
   std::vector<double> td, td_aligned;
   std::vector<std::vector<double>> jerk_curves;
   std::vector<std::string> own_texts;  // when set: what the motions are scored against instead
@@ -180,6 +180,7 @@ class Evaluation {
                                        int64_t total) {
     const bool mixed = kind == "mixed";
     reference_ = reference_embeddings(mixed);
+    if (clip_reference_.numel() == 0) clip_reference_ = reference_embeddings(true);
     std::vector<std::map<std::string, std::vector<double>>> values(methods_.size() + 1);
     for (int rep = 0; rep < o_.reps; ++rep) {
       const std::vector<StreamItem> items = draw_items(kind, candidates, rep);
@@ -196,7 +197,7 @@ class Evaluation {
           g.sampler_options.on_step = nullptr;
           g.seed = mix(o_.seed, mix(rep, i));  // the same noise seed for every method
           const GeneratedMotion gm = generate_stream(*methods_[m].model, items[i].prompts, g);
-          collect(c, gm.features.values, gm.first_frames, gm.n_frames, mixed, items[i].prompts);
+          collect(c, gm.features.values, gm.first_frames, gm.n_frames, items[i].prompts);
           if (o_.on_progress) o_.on_progress(++done_, total, kind + " " + methods_[m].name);
         }
         add(values[m + 1], score(c, text_emb, texts, mixed, rep));
@@ -224,7 +225,7 @@ class Evaluation {
     for (const auto& it : items) {
       if (!mixed) {
         const std::vector<int> n = {it.real->segments[0].n_frames, it.real->segments[1].n_frames};
-        collect(c, as_double(it.real->features), {0, n[0]}, n, false, it.prompts);
+        collect(c, as_double(it.real->features), {0, n[0]}, n, it.prompts);
         continue;
       }
       // No real "text_1, text_2" motion exists: the clips against their own texts, each as a segment.
@@ -247,14 +248,13 @@ class Evaluation {
   }
 
   void collect(Collected& c, const std::vector<double>& features, const std::vector<int>& first_frames,
-               const std::vector<int>& n_frames, bool mixed, const std::vector<Prompt>& prompts) {
+               const std::vector<int>& n_frames, const std::vector<Prompt>& prompts) {
     c.motions.emplace_back(features.begin(), features.end());
-    if (mixed)
-      for (size_t i = 0; i < first_frames.size(); ++i) {
-        c.segments.push_back(recanonicalised_segment(data_.skeleton, data_.fps, data_.feature_options, features,
-                                                     data_.dim, first_frames[i], n_frames[i]));
-        c.segment_position.push_back(int(std::min<size_t>(i, 1)));
-      }
+    for (size_t i = 0; i < first_frames.size(); ++i) {
+      c.segments.push_back(recanonicalised_segment(data_.skeleton, data_.fps, data_.feature_options, features,
+                                                   data_.dim, first_frames[i], n_frames[i]));
+      c.segment_position.push_back(int(std::min<size_t>(i, 1)));
+    }
     const MotionTrack track = motion_track(data_.skeleton, data_.fps, features, data_.dim);
     add_transitions(c, track, first_frames);
     add_plausibility(c, track.joints, first_frames, n_frames, prompts);
@@ -287,19 +287,20 @@ class Evaluation {
                                       const std::vector<std::string>& texts, bool mixed, int rep) {
     std::map<std::string, double> v;
     const torch::Tensor emb = ev_.embed_motions(c.motions);
-    const torch::Tensor fid_emb = mixed ? ev_.embed_motions(c.segments) : emb;
+    const torch::Tensor segment_emb = ev_.embed_motions(c.segments);
+    const torch::Tensor fid_emb = mixed ? segment_emb : emb;
     if (fid_emb.size(0) >= 2) v["fid"] = frechet_distance(fid_emb, reference_);
-    // Which segment the mixed FID comes from: the first (text alone) or the second (text after
-    // another action's past). Each has half the samples, so compare them with each other.
-    if (mixed) {
-      for (int position : {0, 1}) {
-        std::vector<int64_t> rows;
-        for (size_t i = 0; i < c.segment_position.size(); ++i)
-          if (c.segment_position[i] == position) rows.push_back(int64_t(i));
-        if (rows.size() >= 2)
-          v[position == 0 ? "fid_first" : "fid_second"] =
-              frechet_distance(fid_emb.index_select(0, torch::tensor(rows)), reference_);
-      }
+    // Segment FID against the real test clips on both streams (on mixed streams it is "fid"), and
+    // split by position: the first segment (text alone) or the second (text after a past). Each
+    // half has half the samples, so compare the halves with each other.
+    if (!mixed && segment_emb.size(0) >= 2) v["fid_segments"] = frechet_distance(segment_emb, clip_reference_);
+    for (int position : {0, 1}) {
+      std::vector<int64_t> rows;
+      for (size_t i = 0; i < c.segment_position.size(); ++i)
+        if (c.segment_position[i] == position) rows.push_back(int64_t(i));
+      if (rows.size() >= 2)
+        v[position == 0 ? "fid_first" : "fid_second"] =
+            frechet_distance(segment_emb.index_select(0, torch::tensor(rows)), clip_reference_);
     }
     // The mixed Real row scores single clips against their own texts.
     const std::vector<std::string>& keys = c.own_texts.empty() ? texts : c.own_texts;
@@ -373,6 +374,7 @@ class Evaluation {
   const EvalOptions& o_;
   std::vector<const Sample*> pairs_, clips_;
   torch::Tensor reference_;
+  torch::Tensor clip_reference_;  // every real test clip: the reference of every segment FID
   double gt_mean_jerk_ = 0;
   std::vector<int> feet_;
   int window_ = 30;

@@ -86,15 +86,21 @@ std::string report_markdown(const EvalReport& report) {
                       {"r_top3", "Top-3 ↑"},
                       {"mm_dist", "MultimodalDist ↓"},
                       {"diversity", "Diversity →"}});
-    if (mixed) {
+    if (mixed)
       out +=
           "\nReal row: single test clips against their own texts (no real motion exists for two different "
           "prompts); FID of each generated segment against the real test clips.\n";
-      out += "\n### FID by segment\n\n";
-      out += table(st, {{"fid_first", "First segment (text alone) ↓"}, {"fid_second", "Second segment (after the first) ↓"}});
-      out += "\nEach from half of the segments above (the Real row: the first and the second clip), so compare "
-             "them with each other, not with the column above.\n";
-    }
+    out += "\n### FID by segment\n\n";
+    if (mixed)
+      out += table(st, {{"fid_first", "First segment (text alone) ↓"},
+                        {"fid_second", "Second segment (after the first) ↓"}});
+    else
+      out += table(st, {{"fid_segments", "All segments ↓"},
+                        {"fid_first", "First segment (text alone) ↓"},
+                        {"fid_second", "Second segment (after the first) ↓"}});
+    out += "\nEach segment cut out, re-canonicalised by its first frame and embedded alone, against all real test "
+           "clips (the Real row: the real segments). The halves have half the samples: compare them with each other."
+           "\n";
     out += "\n### Table 2\n\n";
     out += table(st, {{"td_aligned", "Transition Dist w/ align. ↓"},
                       {"td", "Transition Dist w/out align. ↓"},

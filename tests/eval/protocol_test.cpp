@@ -98,14 +98,17 @@ TEST(EvalProtocol, EndToEndOnTinyModelsWritesBothTablesForBothStreams) {
         EXPECT_TRUE(std::isfinite(row["metrics"][key]["mean"].get<double>()));
       }
   }
-  // Mixed streams split their segment FID by position in the stream; pairs have no segment FID.
-  for (const auto& row : j["streams"]["mixed"]["rows"])
-    for (const char* key : {"fid_first", "fid_second"}) {
-      ASSERT_TRUE(row["metrics"].contains(key)) << row["method"] << " " << key;
-      EXPECT_TRUE(std::isfinite(row["metrics"][key]["mean"].get<double>()));
-      EXPECT_NE(row["metrics"][key]["mean"].get<double>(), row["metrics"]["fid"]["mean"].get<double>());
+  // Both streams split the segment FID by position in the stream; pairs also score all their
+  // segments (on mixed streams that is "fid" itself).
+  for (const char* stream : {"pairs", "mixed"})
+    for (const auto& row : j["streams"][stream]["rows"]) {
+      for (const char* key : {"fid_first", "fid_second"}) {
+        ASSERT_TRUE(row["metrics"].contains(key)) << stream << " " << row["method"] << " " << key;
+        EXPECT_TRUE(std::isfinite(row["metrics"][key]["mean"].get<double>()));
+        EXPECT_NE(row["metrics"][key]["mean"].get<double>(), row["metrics"]["fid"]["mean"].get<double>());
+      }
+      EXPECT_EQ(row["metrics"].contains("fid_segments"), std::string(stream) == "pairs") << stream;
     }
-  for (const auto& row : j["streams"]["pairs"]["rows"]) EXPECT_FALSE(row["metrics"].contains("fid_first"));
   // Every row measures the body's motion per action, and the real clips move.
   for (const char* stream : {"pairs", "mixed"})
     for (const auto& row : j["streams"][stream]["rows"]) {

@@ -278,10 +278,18 @@ double mean_root_speed(const JointTrack& track, double fps, int first, int count
 }
 
 double body_motion(const JointTrack& track, int first, int count) {
+  std::vector<int> joints;
+  for (int j = 1; j < track.n_joints; ++j) joints.push_back(j);
+  return body_motion(track, first, count, joints);
+}
+
+double body_motion(const JointTrack& track, int first, int count, const std::vector<int>& joints) {
   if (first < 0 || count < 0 || first + count > track.n_frames) fail_internal("body_motion: frames outside the track");
-  if (count < 2 || track.n_joints < 2) return 0.0;
+  for (int j : joints)
+    if (j < 0 || j >= track.n_joints) fail_internal("body_motion: joint outside the track");
+  if (count < 2 || joints.empty()) return 0.0;
   double sum = 0;
-  for (int j = 1; j < track.n_joints; ++j) {
+  for (int j : joints) {
     double mean[3] = {0, 0, 0}, sq = 0;
     for (int t = first; t < first + count; ++t)
       for (int d = 0; d < 3; ++d) mean[d] += (track.at(t, j)[d] - track.at(t, 0)[d]) / count;
@@ -292,7 +300,24 @@ double body_motion(const JointTrack& track, int first, int count) {
       }
     sum += std::sqrt(sq / count);
   }
-  return sum / double(track.n_joints - 1);
+  return sum / double(joints.size());
+}
+
+std::vector<int> torso_joints(const std::vector<std::string>& joint_names, const std::vector<int>& parents) {
+  if (parents.size() != joint_names.size()) fail_internal("torso_joints: names and parents differ in length");
+  for (size_t j = 1; j < joint_names.size(); ++j) {
+    std::string n = joint_names[j];
+    std::transform(n.begin(), n.end(), n.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    if (n.find("head") == std::string::npos) continue;
+    std::vector<int> chain;
+    for (int k = int(j); k > 0; k = parents[size_t(k)]) {
+      if (parents[size_t(k)] >= k) fail_internal("torso_joints: parents out of order");
+      chain.push_back(k);
+    }
+    std::reverse(chain.begin(), chain.end());
+    return chain;
+  }
+  return {};
 }
 
 }  // namespace pcmdm

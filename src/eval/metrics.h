@@ -119,6 +119,14 @@ double mean_root_speed(const JointTrack& track, double fps, int first, int count
 // one pose scores 0 however far it travels; a bow, a kick or a wave scores what the limbs sweep.
 // It catches what the evaluator's R-precision cannot: a frozen pose typical enough to be recognised.
 double body_motion(const JointTrack& track, int first, int count);
+// The same over the given joints only (none: 0).
+double body_motion(const JointTrack& track, int first, int count, const std::vector<int>& joints);
+
+// The torso: the joints on the chain from the root to the head (the first joint whose name holds
+// "head", any case), the root excluded: Bandai's Spine, Chest, Neck, Head; SMPL's Spine1-3, Neck,
+// Head. Empty when no joint is named so. Its body motion is what a bow bends and a wave hardly
+// moves, so a held torso under moving hands is not read as a bow.
+std::vector<int> torso_joints(const std::vector<std::string>& joint_names, const std::vector<int>& parents);
 
 // The window of `window` frames around a boundary: [boundary - window/2, boundary + window - window/2).
 inline int jerk_window_start(int boundary, int window) { return boundary - window / 2; }

@@ -34,7 +34,7 @@ struct Collected {
   // Plausibility inside segments: per segment, and the root speed and body motion per action.
   std::vector<double> segment_jerk, segment_jerk_peak;
   FootSkating skating;
-  std::map<std::string, std::vector<double>> speed_by_action, body_motion_by_action;
+  std::map<std::string, std::vector<double>> speed_by_action, body_motion_by_action, torso_motion_by_action;
 };
 
 // The action of a prompt, for the per-action root speed: its text up to the first comma
@@ -99,6 +99,7 @@ class Evaluation {
     for (const Sample* s : clips_.empty() ? pairs_ : clips_) real_tracks.push_back(track_of(*s).joints);
     gt_mean_jerk_ = mean_jerk(real_tracks);
     feet_ = foot_joints(data.skeleton.names);
+    torso_ = torso_joints(data.skeleton.names, data.skeleton.parents);
   }
 
   EvalReport run() {
@@ -272,6 +273,8 @@ class Evaluation {
         const std::string action = action_of(prompts[i].text);
         c.speed_by_action[action].push_back(mean_root_speed(track, data_.fps, first_frames[i], n_frames[i]));
         c.body_motion_by_action[action].push_back(body_motion(track, first_frames[i], n_frames[i]));
+        if (!torso_.empty())
+          c.torso_motion_by_action[action].push_back(body_motion(track, first_frames[i], n_frames[i], torso_));
       }
     }
   }
@@ -322,6 +325,7 @@ class Evaluation {
     if (c.skating.contact > 0) v["skating"] = c.skating.ratio();
     for (const auto& [action, speeds] : c.speed_by_action) v["speed:" + action] = mean_interval(speeds).mean;
     for (const auto& [action, m] : c.body_motion_by_action) v["body_motion:" + action] = mean_interval(m).mean;
+    for (const auto& [action, m] : c.torso_motion_by_action) v["torso_motion:" + action] = mean_interval(m).mean;
     return v;
   }
 
@@ -377,6 +381,7 @@ class Evaluation {
   torch::Tensor clip_reference_;  // every real test clip: the reference of every segment FID
   double gt_mean_jerk_ = 0;
   std::vector<int> feet_;
+  std::vector<int> torso_;  // the root-to-head chain: the torso motion per action
   int window_ = 30;
   int64_t done_ = 0;
 };

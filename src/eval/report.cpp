@@ -129,6 +129,10 @@ std::string report_markdown(const EvalReport& report) {
     if (!motion.empty())
       out += "\n### Body motion per action (m: each joint's RMS distance from its mean position relative to "
              "the root, averaged over the joints; 0 is a held pose)\n\n" + motion;
+    const std::string torso = per_action_table(st, "torso_motion:", 3);
+    if (!torso.empty())
+      out += "\n### Torso motion per action (m: the same over the joints from the root to the head only, which a "
+             "bow bends and a wave hardly moves)\n\n" + torso;
   }
   return out;
 }

@@ -97,5 +97,32 @@ TEST(Plausibility, BodyMotionIsTheLimbsRmsSweep) {
   EXPECT_EQ(body_motion(t, 0, 1), 0.0);
 }
 
+TEST(Plausibility, BodyMotionOverSomeJointsCountsOnlyThose) {
+  const int n = 40;
+  std::vector<double> x(n), y(n, 0.0);
+  for (int f = 0; f < n; ++f) x[size_t(f)] = 0.2 * std::sin(2 * M_PI * f / 20.0);
+  JointTrack t = walker(n, 30, 0.0, x, y);
+  for (int f = 0; f < n; ++f) t.at(f, 1)[0] = 0.3;  // joint 1 held, joint 2 sweeps
+  EXPECT_NEAR(body_motion(t, 0, n, {1}), 0.0, 1e-12);
+  EXPECT_NEAR(body_motion(t, 0, n, {2}), 0.2 / std::sqrt(2.0), 1e-9);
+  EXPECT_NEAR(body_motion(t, 0, n), 0.1 / std::sqrt(2.0), 1e-9);  // the mean over both
+  EXPECT_EQ(body_motion(t, 0, n, {}), 0.0);
+}
+
+TEST(Plausibility, TheTorsoIsTheChainFromTheRootToTheHead) {
+  // Bandai's skeleton (models/default/model.json): Hips, Spine, Chest, Neck, Head, then the limbs.
+  const std::vector<std::string> bandai = {"Hips", "Spine", "Chest", "Neck", "Head", "Shoulder_L", "UpperArm_L",
+                                           "LowerArm_L", "Hand_L", "UpperLeg_L"};
+  const std::vector<int> bandai_parents = {-1, 0, 1, 2, 3, 2, 5, 6, 7, 0};
+  EXPECT_EQ(torso_joints(bandai, bandai_parents), (std::vector<int>{1, 2, 3, 4}));
+  // SMPL's order puts the legs and spine joints in between; only the head's ancestors count.
+  const std::vector<std::string> smpl = {"pelvis", "left_hip", "right_hip", "spine1", "left_knee", "right_knee",
+                                         "spine2", "left_ankle", "right_ankle", "spine3", "left_foot", "right_foot",
+                                         "neck", "left_collar", "right_collar", "head"};
+  const std::vector<int> smpl_parents = {-1, 0, 0, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 9, 9, 12};
+  EXPECT_EQ(torso_joints(smpl, smpl_parents), (std::vector<int>{3, 6, 9, 12, 15}));
+  EXPECT_TRUE(torso_joints({"root", "arm", "hand"}, {-1, 0, 1}).empty());
+}
+
 }  // namespace
 }  // namespace pcmdm

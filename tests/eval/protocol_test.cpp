@@ -83,7 +83,8 @@ TEST(EvalProtocol, EndToEndOnTinyModelsWritesBothTablesForBothStreams) {
                           "| PCMDM + inpainting |", "| PCMDM + compositional |"})
     EXPECT_NE(md.find(row), std::string::npos) << row;
   for (const char* title : {"Stream (a)", "Stream (b)", "### Table 1", "### Table 2", "FID (segments)", "AUJ",
-                            "### FID by segment", "### Mean root speed per action", "### Body motion per action"})
+                            "### FID by segment", "### Mean root speed per action",
+                            "### Torso motion per action", "### Body motion per action"})
     EXPECT_NE(md.find(title), std::string::npos) << title;
 
   const nlohmann::json j = nlohmann::json::parse(read_file(out + "/report.json"));
@@ -122,6 +123,13 @@ TEST(EvalProtocol, EndToEndOnTinyModelsWritesBothTablesForBothStreams) {
           }
         }
       EXPECT_GT(actions, 0) << stream << " " << row["method"];
+      int torso_actions = 0;  // the toy body's torso is its head joint
+      for (const auto& [key, m] : row["metrics"].items())
+        if (key.rfind("torso_motion:", 0) == 0) {
+          ++torso_actions;
+          EXPECT_TRUE(std::isfinite(m["mean"].get<double>())) << key;
+        }
+      EXPECT_EQ(torso_actions, actions) << stream << " " << row["method"];
     }
   // The real pairs are cut from one clip: their transition is one real frame step, far below a
   // random network's jump between two independently generated segments.

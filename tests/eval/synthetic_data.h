@@ -16,7 +16,7 @@ namespace pcmdm::testing {
 
 inline Skeleton five_joint_body() {
   Skeleton s;
-  s.names = {"Hips", "LeftUpLeg", "RightUpLeg", "Spine", "LeftArm"};
+  s.names = {"Hips", "LeftUpLeg", "RightUpLeg", "Head", "LeftArm"};  // a toy body: the head on the hips
   s.parents = {-1, 0, 0, 0, 3};
   s.offsets = {{0, 0, 0}, {0.1, -0.1, 0}, {-0.1, -0.1, 0}, {0, 0.3, 0}, {0.2, 0.1, 0}};
   s.end_sites = {{0, 0, 0}, {0, -0.4, 0}, {0, -0.4, 0}, {0, 0, 0}, {0.3, 0, 0}};

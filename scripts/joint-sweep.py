@@ -5,7 +5,8 @@ body motion (docs/EVALUATION.md) before the mean over joints, so it shows *which
 
 Inputs: joints.npy files written by `pcmdm generate` (T x J x 3, metres, Y up; names from --model's
 model.json) or BVH files (forward kinematics here; --bvh-unit converts to metres, Bandai: 0.01).
-Standard library only (no numpy on the development machines).
+Standard library only (no numpy on the development machines). Its BVH reader is a second, minimal
+one beside src/io/bvh.h (which `pcmdm` uses): an analysis aid, not a path any command depends on.
 
   scripts/joint-sweep.py --model models/default runs/bow-0/joints.npy runs/bow-1/joints.npy
   scripts/joint-sweep.py ../shared/data/bandai/ds1/data/dataset-1_bow_*_00[1-2].bvh
@@ -144,4 +145,7 @@ def main():
 
 
 if __name__ == "__main__":
-    main()
+    try:
+        main()
+    except (OSError, ValueError, IndexError, KeyError, SyntaxError) as e:  # unreadable or malformed input
+        sys.exit(f"joint-sweep.py: error: {type(e).__name__}: {e}")

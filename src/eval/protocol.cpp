@@ -181,7 +181,7 @@ class Evaluation {
                                        int64_t total) {
     const bool mixed = kind == "mixed";
     reference_ = reference_embeddings(mixed);
-    if (clip_reference_.numel() == 0) clip_reference_ = reference_embeddings(true);
+    if (!clip_reference_.defined()) clip_reference_ = mixed ? reference_ : reference_embeddings(true);
     std::vector<std::map<std::string, std::vector<double>>> values(methods_.size() + 1);
     for (int rep = 0; rep < o_.reps; ++rep) {
       const std::vector<StreamItem> items = draw_items(kind, candidates, rep);

@@ -182,3 +182,7 @@ add_executable(pcmdm_flicker_probe ${CMAKE_SOURCE_DIR}/bench/flicker_probe.cpp $
 target_link_libraries(pcmdm_flicker_probe PRIVATE pcmdm_model pcmdm_sampling pcmdm_data pcmdm_train)
 pcmdm_use_torch_pch(pcmdm_flicker_probe)
 set_target_properties(pcmdm_flicker_probe PROPERTIES EXCLUDE_FROM_ALL ON)
+add_executable(pcmdm_copy_probe ${CMAKE_SOURCE_DIR}/bench/copy_probe.cpp ${CMAKE_SOURCE_DIR}/src/cli/cpu_threads.cpp)
+target_link_libraries(pcmdm_copy_probe PRIVATE pcmdm_model pcmdm_data pcmdm_train)
+pcmdm_use_torch_pch(pcmdm_copy_probe)
+set_target_properties(pcmdm_copy_probe PROPERTIES EXCLUDE_FROM_ALL ON)

@@ -2,6 +2,7 @@
 //   slot 0: z_t = MLP(sin(t)) + W_text c         (MDM's TimestepEmbedder + text projection)
 //   slots 1..h: W_past X^h_i, slot h+1: separator (the Past Encoder; absent when h = 0)
 //   slots h+2..: W_in x_t^j                      (frames, always from slot h+2)
+//                (with time_film: W_in x_t^j (1 + s_t) + b_t, [s_t, b_t] = W_film embed(t))
 // with a sinusoidal position added per slot, returning x0_hat = W_out(encoder(...)) per frame,
 // or with input_skip x0_hat = sqrt(abar_t) x_t + sqrt(1 - abar_t) W_out(encoder(...)), or the
 // Wiener blend x0_hat = F + G_w * (c (x_t / sqrt(abar_t) - F)) (G_w = 1 unless skip_smooth_frames).
@@ -60,6 +61,12 @@ DenoiserImpl::DenoiserImpl(const DenoiserConfig& config) : config_(config) {
     separator_ = register_parameter("separator", torch::randn({d}));
   }
   input_proj_ = register_module("input_proj", nn::Linear(config_.feature_dim, d));
+  if (config_.time_film) {
+    time_film_ = register_module("time_film", nn::Linear(d, 2 * d));
+    torch::NoGradGuard no_grad;  // zero: the network starts as the one without it
+    time_film_->weight.zero_();
+    time_film_->bias.zero_();
+  }
   positions_ = register_buffer("positions", sinusoidal(torch::arange(config_.num_slots(), torch::kFloat32), d));
   dropout_ = register_module("dropout", nn::Dropout(config_.dropout));
   // Post-LN (MDM's and the authors' layer; LibTorch's C++ layer has no norm_first option).
@@ -117,10 +124,9 @@ void DenoiserImpl::to(torch::Device device, bool non_blocking) {
   if (skip_table_.defined()) skip_table_ = skip_table_.to(device);
 }
 
-// z_t = embed(t) + proj(text): MDM's TimestepEmbedder (sinusoid -> Linear, SiLU, Linear).
-torch::Tensor DenoiserImpl::condition_token(const torch::Tensor& timesteps, const torch::Tensor& text_emb) {
-  const torch::Tensor t = timesteps.to(positions_.options());
-  return time_mlp_->forward(sinusoidal(t, config_.latent_dim)) + text_proj_->forward(text_emb);
+// embed(t): MDM's TimestepEmbedder (sinusoid -> Linear, SiLU, Linear).
+torch::Tensor DenoiserImpl::time_embedding(const torch::Tensor& timesteps) {
+  return time_mlp_->forward(sinusoidal(timesteps.to(positions_.options()), config_.latent_dim));
 }
 
 torch::Tensor DenoiserImpl::forward(const torch::Tensor& x_t, const torch::Tensor& timesteps,
@@ -135,7 +141,8 @@ torch::Tensor DenoiserImpl::forward(const torch::Tensor& x_t, const torch::Tenso
   const torch::Tensor x = x_t.masked_fill(real.logical_not().unsqueeze(-1), 0.0);
   const int64_t first_frame_slot = h > 0 ? h + 2 : 1;
 
-  std::vector<torch::Tensor> tokens = {condition_token(timesteps, text_emb).unsqueeze(1)};
+  const torch::Tensor time = time_embedding(timesteps);  // [B, d]
+  std::vector<torch::Tensor> tokens = {(time + text_proj_->forward(text_emb)).unsqueeze(1)};  // z_t
   std::vector<torch::Tensor> ignore = {torch::zeros({batch, 1}, bool_opts)};
   std::vector<torch::Tensor> slots = {positions_.slice(0, 0, 1)};
   if (h > 0 && past.defined()) {  // rows without a past keep the slots, masked out
@@ -146,7 +153,12 @@ torch::Tensor DenoiserImpl::forward(const torch::Tensor& x_t, const torch::Tenso
     ignore.push_back(with_past.logical_not().view({batch, 1}).expand({batch, h + 1}));
     slots.push_back(positions_.slice(0, 1, h + 2));
   }
-  tokens.push_back(input_proj_->forward(x));
+  torch::Tensor frames_in = input_proj_->forward(x);
+  if (config_.time_film) {
+    const auto film = time_film_->forward(time).unsqueeze(1).chunk(2, -1);  // s_t, b_t [B, 1, d]
+    frames_in = frames_in * (1.0 + film[0]) + film[1];
+  }
+  tokens.push_back(frames_in);
   ignore.push_back(real.logical_not());
   slots.push_back(positions_.slice(0, first_frame_slot, first_frame_slot + frames));
 

@@ -45,6 +45,12 @@ struct DenoiserConfig {
   // velocity, motion/features.h), where the x0 network is surer than on the joints and x_t's noise
   // would be walked as drift. 0 = skip_data_std for every feature.
   double skip_root_data_std = 0.0;
+  // The noise level on every frame token, not only on the condition token: W_in x_t (1 + s_t) + b_t,
+  // [s_t, b_t] = W_film embed(t), W_film zero at initialisation (so a model trained without it
+  // carries over unchanged). With t on the condition token alone, a frame token can only learn
+  // how far to trust its own x_t through attention, and the shipped network settled on one small
+  // gain at every noise level (docs/QUALITY.md). Off by default (the paper's network).
+  bool time_film = false;
   static constexpr int kSkipTimesteps = 1000;
   bool any_skip() const { return input_skip || skip_data_std > 0; }
 
@@ -86,6 +92,7 @@ class DenoiserImpl : public torch::nn::Module {
   // submodules are registered in the .cpp
   torch::nn::Linear input_proj_{nullptr}, output_proj_{nullptr}, text_proj_{nullptr};
   torch::nn::Linear past_proj_{nullptr};
+  torch::nn::Linear time_film_{nullptr};  // only with config.time_film
   torch::nn::Sequential time_mlp_{nullptr};
   torch::Tensor separator_, positions_;
   // [kSkipTimesteps, 3, feature_dim]: per timestep and feature a, b, w with x0_hat = a x_t + b F, or F + G_w * (a x_t - (1 - b) F)
@@ -96,7 +103,7 @@ class DenoiserImpl : public torch::nn::Module {
   torch::nn::TransformerEncoder encoder_{nullptr};
 
   torch::Tensor skip_coefficients(const torch::Tensor& timesteps, const torch::Device& device) const;
-  torch::Tensor condition_token(const torch::Tensor& timesteps, const torch::Tensor& text_emb);
+  torch::Tensor time_embedding(const torch::Tensor& timesteps);
   void check_inputs(const torch::Tensor& x_t, const torch::Tensor& timesteps, const torch::Tensor& text_emb,
                     const torch::Tensor& past, const torch::Tensor& has_past, const torch::Tensor& frame_mask) const;
 };

@@ -37,6 +37,7 @@ nlohmann::json DenoiserConfig::to_json() const {
   if (skip_data_std > 0) j["skip_data_std"] = skip_data_std;
   if (skip_smooth_frames > 0) j["skip_smooth_frames"] = skip_smooth_frames;
   if (skip_root_data_std > 0) j["skip_root_data_std"] = skip_root_data_std;
+  if (time_film) j["time_film"] = true;
   return j;
 }
 
@@ -72,7 +73,10 @@ DenoiserConfig DenoiserConfig::from_json(const nlohmann::json& j, const std::str
       c.skip_smooth_frames = read_double(v, where, key);
     else if (key == "skip_root_data_std")
       c.skip_root_data_std = read_double(v, where, key);
-    else
+    else if (key == "time_film") {
+      check_input(v.is_boolean(), where, "\"time_film\" must be true or false, got " + v.dump());
+      c.time_film = v.get<bool>();
+    } else
       fail_input(where, "unknown key \"" + key + "\"");
   }
   c.validate(where);

@@ -1,5 +1,6 @@
 #include "text/safetensors_torch.h"
 
+#include <algorithm>
 #include <cstring>
 #include <set>
 #include <sstream>
@@ -66,12 +67,15 @@ SafeTensorsFile module_state(const torch::nn::Module& module, const std::string&
 }
 
 void load_module_state(torch::nn::Module& module, const SafeTensorsFile& file, const std::string& where,
-                       const std::string& prefix, bool strict) {
+                       const std::string& prefix, bool strict, const std::vector<std::string>& may_be_absent) {
   torch::NoGradGuard no_grad;
   std::set<std::string> expected;
   for (auto& [name, target] : named_state(module)) {
     const std::string key = prefix + name;
     expected.insert(key);
+    const bool optional = std::any_of(may_be_absent.begin(), may_be_absent.end(),
+                                      [&](const std::string& p) { return name.rfind(p, 0) == 0; });
+    if (optional && !file.has(key)) continue;
     const SafeTensor& stored = file.at(key, where);
     const std::vector<int64_t> want(target.sizes().begin(), target.sizes().end());
     check_input(

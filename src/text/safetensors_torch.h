@@ -5,6 +5,7 @@
 #include <torch/torch.h>
 
 #include <string>
+#include <vector>
 
 #include "io/safetensors.h"
 
@@ -21,8 +22,11 @@ SafeTensorsFile module_state(const torch::nn::Module& module, const std::string&
 
 // Copies "<prefix><name>" of `file` into every parameter and buffer of `module` (converting the
 // dtype, keeping the module's device). Throws BadInput naming `where` for a missing or mis-shaped
-// tensor; with `strict`, also for a tensor under `prefix` that the module does not have.
+// tensor; with `strict`, also for a tensor under `prefix` that the module does not have. Names
+// starting with one of `may_be_absent` (module-relative) keep their current values when the file
+// lacks them: parts a fine-tuning branch adds to a trained network.
 void load_module_state(torch::nn::Module& module, const SafeTensorsFile& file, const std::string& where,
-                       const std::string& prefix = "", bool strict = true);
+                       const std::string& prefix = "", bool strict = true,
+                       const std::vector<std::string>& may_be_absent = {});
 
 }  // namespace pcmdm

@@ -106,9 +106,15 @@ RunConfig checkpoint_config(const SafeTensorsFile& checkpoint, const std::string
   return RunConfig::from_json(j, where);
 }
 
+namespace {
+// What a fine-tuning branch may switch on in a trained network: new weights that start at zero,
+// so the network computes what it did (DenoiserConfig::time_film).
+const std::vector<std::string> kBranchAdds = {"time_film."};
+}  // namespace
+
 void restore_checkpoint(const SafeTensorsFile& checkpoint, const std::string& where, torch::nn::Module& denoiser,
                         torch::nn::Module& text, AdamW& optimizer, TrainProgress& progress) {
-  load_module_state(denoiser, checkpoint, where, "denoiser.");
+  load_module_state(denoiser, checkpoint, where, "denoiser.", true, kBranchAdds);
   load_module_state(text, checkpoint, where, "text.");
   optimizer.state().clear();
   for (const auto& [name, p] : optimizer.params()) {
@@ -135,7 +141,7 @@ bool restore_ema(const SafeTensorsFile& checkpoint, const std::string& where, to
   bool any = false;
   for (const auto& [name, t] : checkpoint.tensors) any = any || name.rfind("ema.", 0) == 0;
   if (!any) return false;
-  load_module_state(ema_denoiser, checkpoint, where, "ema.denoiser.");
+  load_module_state(ema_denoiser, checkpoint, where, "ema.denoiser.", true, kBranchAdds);
   load_module_state(ema_text, checkpoint, where, "ema.text.");
   return true;
 }

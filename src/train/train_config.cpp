@@ -263,8 +263,10 @@ std::string resume_conflict(const RunConfig& stored, const RunConfig& resumed) {
   const nlohmann::json data_a = {{"fingerprint", stored.data.value("fingerprint", "")}},
                        data_b = {{"fingerprint", resumed.data.value("fingerprint", "")}};
   // An input skip changes what the same weights compute, not their shapes: switching it on is a
-  // fine-tuning branch too.
+  // fine-tuning branch too. So is switching time_film on (its weights start at zero); switching it
+  // off would drop trained weights, which the checkpoint's loader refuses.
   nlohmann::json net_a = stored.denoiser.to_json(), net_b = resumed.denoiser.to_json();
+  if (!stored.denoiser.time_film) net_b.erase("time_film");
   for (const char* skip_key : {"input_skip", "skip_data_std", "skip_smooth_frames", "skip_root_data_std"}) {
     net_a.erase(skip_key);
     net_b.erase(skip_key);

@@ -256,6 +256,39 @@ TEST(Denoiser, InputSkipIsOffByDefaultAndWrittenOnlyWhenOn) {
   EXPECT_THROW(DenoiserConfig::from_json(bad), Error);
 }
 
+// time_film starts as the network without it (its weights are zero), so the shipped weights
+// carry over; once its weights move, the noise level scales each frame's own x_t token.
+TEST(Denoiser, TimeFilmStartsAsThePlainNetworkAndThenModulatesTheFrames) {
+  torch::NoGradGuard no_grad;
+  Denoiser plain = make_eval_model();
+  DenoiserConfig c = small_config();
+  c.time_film = true;
+  Denoiser film = with_weights_of(plain, c);
+  EXPECT_EQ(film->named_parameters(true).size(), plain->named_parameters(true).size() + 2);
+  const torch::Tensor x_t = randn({3, 9, kD}), text = randn({3, kText}), past = randn({3, kPast, kD});
+  const torch::Tensor t = steps({0, 500, 999});
+  EXPECT_LT(max_abs(film->forward(x_t, t, text, past) - plain->forward(x_t, t, text, past)), kSame);
+  auto params = film->named_parameters(true);
+  params["time_film.weight"].normal_(0.0, 0.5);
+  const torch::Tensor moved = film->forward(x_t, t, text, past);
+  EXPECT_GT(max_abs(moved - plain->forward(x_t, t, text, past)), 1e-3);
+  // Each row's own timestep, as before: a row alone gives what it gives in the batch.
+  const torch::Tensor alone = film->forward(x_t.slice(0, 1, 2), t.slice(0, 1, 2), text.slice(0, 1, 2), past.slice(0, 1, 2));
+  EXPECT_LT(max_abs(alone[0] - moved[1]), kSame);
+}
+
+TEST(Denoiser, TimeFilmIsOffByDefaultAndWrittenOnlyWhenOn) {
+  DenoiserConfig c = small_config();
+  EXPECT_FALSE(c.time_film);
+  EXPECT_FALSE(c.to_json().contains("time_film"));
+  c.time_film = true;
+  EXPECT_EQ(c.to_json()["time_film"], true);
+  EXPECT_TRUE(DenoiserConfig::from_json(c.to_json()).time_film);
+  nlohmann::json bad = c.to_json();
+  bad["time_film"] = "yes";
+  EXPECT_THROW(DenoiserConfig::from_json(bad), Error);
+}
+
 // The Wiener blend: x0_hat = c x_t / sqrt(abar) + (1 - c) F, c = sd^2 / (sigma^2 + sd^2); F is the
 // same weights' plain output, so at high noise the blend is the x0 network and at low noise x_t.
 TEST(Denoiser, SkipDataStdBlendsXtByTheNoiseToDataRatio) {

@@ -77,6 +77,10 @@ TEST(TrainConfig, ASectionOverridesOnlyTheKeysItNames) {
                    0.22);
   blended.denoiser.skip_smooth_frames = 3;  // and its smoothing
   EXPECT_EQ(resume_conflict(stored, blended), "");
+  RunConfig film = stored;  // and switching time_film on (its new weights start at zero)
+  film.denoiser.time_film = true;
+  EXPECT_EQ(resume_conflict(stored, film), "");
+  EXPECT_NE(resume_conflict(film, stored).find("time_film"), std::string::npos);  // not off again
   RunConfig wider = stored;  // where a shape change is not
   wider.denoiser.ff_dim *= 2;
   EXPECT_NE(resume_conflict(stored, wider).find("ff_dim"), std::string::npos);

@@ -232,5 +232,35 @@ TEST(Trainer, ResumingWithDifferentSettingsIsRefused) {
   fs::remove_all(dir);
 }
 
+// A branch that switches time_film on starts from the trained network (its new weights at zero,
+// the rest as stored) and trains them; switching it off again would drop them and is refused.
+TEST(Trainer, TimeFilmSwitchedOnAtResumeStartsFromTheTrainedNetwork) {
+  const Dataset data = synthetic_dataset(2, 2);
+  const std::string dir = fresh_dir("film");
+  std::map<std::string, torch::Tensor> trained;
+  {
+    Trainer t(data, config_for(data, 2, 2), dir, torch::kCPU);
+    t.start();
+    t.run();
+    trained = weights(t);
+  }
+  RunConfig film = config_for(data, 4, 2);
+  film.denoiser.time_film = true;
+  {
+    Trainer t(data, film, dir, torch::kCPU);
+    t.resume();
+    EXPECT_EQ(t.step(), 2);
+    const auto resumed = weights(t);
+    for (const auto& [name, w] : trained) EXPECT_TRUE(w.equal(resumed.at(name))) << name << " differs";
+    ASSERT_TRUE(resumed.count("d.time_film.weight"));
+    EXPECT_EQ(resumed.at("d.time_film.weight").abs().max().item<double>(), 0.0);
+    ASSERT_EQ(t.run().status, TrainResult::Status::Finished);
+    EXPECT_GT(weights(t).at("d.time_film.weight").abs().max().item<double>(), 0.0);
+  }
+  Trainer back(data, config_for(data, 6, 2), dir, torch::kCPU);
+  EXPECT_THROW(back.resume(), Error);
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace pcmdm

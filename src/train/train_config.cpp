@@ -35,7 +35,7 @@ SampleSource parse_samples(const std::string& name, const std::string& where) {
 }
 
 nlohmann::json TrainOptions::to_json() const {
-  return {{"steps", steps},
+  nlohmann::json j = {{"steps", steps},
           {"batch_size", batch_size},
           {"lr", lr},
           {"weight_decay", weight_decay},
@@ -61,6 +61,8 @@ nlohmann::json TrainOptions::to_json() const {
           {"balance_texts", balance_texts},
           {"mirror", mirror},
           {"val_every", val_every}};
+  if (std_floor > 0) j["std_floor"] = std_floor;  // absent = the data set's std, as in older runs
+  return j;
 }
 
 double TrainOptions::lr_at(int64_t step) const {
@@ -152,6 +154,8 @@ TrainOptions TrainOptions::from_json(const nlohmann::json& j, const std::string&
       o.balance_texts = json_number(v, where, key);
     else if (key == "mirror")
       o.mirror = json_bool(v, where, key);
+    else if (key == "std_floor")
+      o.std_floor = json_number(v, where, key);
     else if (key == "val_every")
       o.val_every = json_int(v, where, key);
     else
@@ -187,6 +191,8 @@ void TrainOptions::validate(const std::string& where) const {
   check_input(std::isfinite(balance_texts) && balance_texts >= 0 && balance_texts <= 1, where,
               "balance_texts must be in [0, 1] (0 = off)");
   check_input(val_every >= 0, where, "val_every must be >= 0 (0 = off)");
+  check_input(std::isfinite(std_floor) && std_floor >= 0 && std_floor <= 10, where,
+              "std_floor must be in [0, 10] (0 = the data set's std)");
 }
 
 nlohmann::json RunConfig::to_json() const {

@@ -51,6 +51,11 @@ struct TrainOptions {
   double history_drop_prob = 0.0;  // segment 2 trained without a past
   double balance_texts = 0.0;      // rare instructions drawn more often (TrainingSet::balance_texts); 0 = off
   bool mirror = false;             // every sample also mirrored left/right, texts too (motion/mirror.h)
+  // > 0: the features are normalised with max(std, std_floor) per feature instead of the data set's
+  // std, so the near-constant components of the hinge joints' rotations (std down to 3e-5) do not
+  // become values of 100+ standard deviations (docs/QUALITY.md "Session 16"). The model is saved
+  // with the floored std, so sampling uses it too. Part of the run: a resume may not change it.
+  double std_floor = 0.0;
   int64_t val_every = 0;           // validation measures every N steps (val.csv); 0 = off
 
   // The learning rate at `step` (1-based) under warm-up and the schedule.

@@ -2,6 +2,7 @@
 
 #include <zlib.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -20,6 +21,12 @@ namespace {
 constexpr int kValidationPairs = 64;
 // Step indices of the 1000-step schedule: nearly clean, then up to heavy noise.
 constexpr int kValidationLevels[] = {10, 100, 250, 500, 750};
+
+// The normalisation's deviations with the run's floor (TrainOptions::std_floor; 0 = as they are).
+std::vector<float> floored(std::vector<float> std, double floor) {
+  for (float& sd : std) sd = std::max(sd, float(floor));
+  return std;
+}
 
 uLong crc_bytes(uLong crc, const void* data, size_t n) {
   return crc32(crc, reinterpret_cast<const Bytef*>(data), uInt(n));
@@ -109,14 +116,14 @@ Trainer::Trainer(const Dataset& dataset, RunConfig config, std::string run_dir, 
       fps_(dataset.fps),
       feature_options_(dataset.feature_options),
       mean_(dataset.mean),
-      std_(dataset.std),
+      std_(floored(dataset.std, config_.train.std_floor)),
       min_len_(dataset.min_len),
       max_len_(dataset.max_len),
       run_dir_(std::move(run_dir)),
       device_(device),
       group_(group != nullptr && group->world_size() > 1 ? group : nullptr),
       diffusion_(GaussianDiffusion::cosine(config_.train.num_timesteps, config_.train.num_timesteps, device)),
-      training_set_(dataset, config_.train.samples, config_.train.seed, Split::Train, config_.train.mirror),
+      training_set_(dataset, config_.train.samples, config_.train.seed, Split::Train, config_.train.mirror, std_),
       rng_(config_.train.seed) {
   training_set_.balance_texts(config_.train.balance_texts);
   check_input(config_.denoiser.feature_dim == dataset.dim, "training config",
@@ -162,7 +169,7 @@ Trainer::Trainer(const Dataset& dataset, RunConfig config, std::string run_dir, 
                 "training yet; train in one process");
   if (o.val_every > 0) {
     try {
-      TrainingSet val(dataset, SampleSource::Pairs, 0, Split::Val);
+      TrainingSet val(dataset, SampleSource::Pairs, 0, Split::Val, false, std_);
       BatchPlan plan;
       const std::vector<size_t> rows = spread_subset(size_t(val.size()), kValidationPairs);
       for (size_t k = 0; k < rows.size(); ++k) {

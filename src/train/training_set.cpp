@@ -23,7 +23,8 @@ TrainBatch TrainBatch::to(torch::Device device) const {
   return b;
 }
 
-TrainingSet::TrainingSet(const Dataset& dataset, SampleSource source, uint64_t seed, Split split, bool mirror)
+TrainingSet::TrainingSet(const Dataset& dataset, SampleSource source, uint64_t seed, Split split, bool mirror,
+                         const std::vector<float>& std)
     : dim_(dataset.dim), seed_(seed) {
   check_input(dataset.dim > 0 && int(dataset.mean.size()) == dataset.dim && int(dataset.std.size()) == dataset.dim,
               "dataset " + dataset.name,
@@ -37,7 +38,15 @@ TrainingSet::TrainingSet(const Dataset& dataset, SampleSource source, uint64_t s
   if (source != SampleSource::Clips) take(dataset.pairs);
   for (const Sample* s : chosen) items_.push_back({s->features, s->segments});
   if (mirror && !chosen.empty()) add_mirror_images(dataset);
-  for (Item& item : items_) dataset.normalise(item.features.data(), int(item.features.size() / size_t(dim_)));
+  check_input(std.empty() || int(std.size()) == dim_, "dataset " + dataset.name,
+              "the normalisation's std has " + std::to_string(std.size()) + " values for " + std::to_string(dim_) +
+                  " features");
+  const std::vector<float>& sd = std.empty() ? dataset.std : std;
+  for (Item& item : items_)
+    for (size_t k = 0; k < item.features.size(); ++k) {
+      const size_t d = k % size_t(dim_);
+      item.features[k] = (item.features[k] - dataset.mean[d]) / sd[d];
+    }
   check_input(!items_.empty(), "dataset " + dataset.name,
               std::string("its ") + split_name(split) + " split has no " +
                   (source == SampleSource::Clips   ? "clips"

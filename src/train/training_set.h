@@ -47,8 +47,9 @@ class TrainingSet {
   // The train split of `dataset` under `source` (or another split: validation); BadInput when it
   // holds no sample of that kind. `mirror` adds every sample's left/right mirror image with its
   // texts mirrored (motion/mirror.h); BadInput when the skeleton is not symmetric.
+  // `std` (empty: the data set's) is the per-feature deviation the features are divided by.
   TrainingSet(const Dataset& dataset, SampleSource source, uint64_t seed, Split split = Split::Train,
-              bool mirror = false);
+              bool mirror = false, const std::vector<float>& std = {});
 
   int64_t size() const { return int64_t(items_.size()); }
   // Rare instructions drawn more often: each epoch lists a sample r times, r = round((n_max / n)^alpha)

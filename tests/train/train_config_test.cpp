@@ -81,6 +81,14 @@ TEST(TrainConfig, ASectionOverridesOnlyTheKeysItNames) {
   film.denoiser.time_film = true;
   EXPECT_EQ(resume_conflict(stored, film), "");
   EXPECT_NE(resume_conflict(film, stored).find("time_film"), std::string::npos);  // not off again
+  RunConfig floored = stored;  // nor a change of the normalisation's floor (the weights are tied to it)
+  floored.train.std_floor = 0.01;
+  EXPECT_NE(resume_conflict(stored, floored), "");
+  EXPECT_DOUBLE_EQ(TrainOptions::from_json(floored.train.to_json(), "t").std_floor, 0.01);
+  EXPECT_FALSE(stored.train.to_json().contains("std_floor"));  // written only when on
+  nlohmann::json bad = floored.train.to_json();
+  bad["std_floor"] = -1;
+  EXPECT_THROW(TrainOptions::from_json(bad, "t"), Error);
   RunConfig wider = stored;  // where a shape change is not
   wider.denoiser.ff_dim *= 2;
   EXPECT_NE(resume_conflict(stored, wider).find("ff_dim"), std::string::npos);

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -259,6 +260,31 @@ TEST(Trainer, TimeFilmSwitchedOnAtResumeStartsFromTheTrainedNetwork) {
   }
   Trainer back(data, config_for(data, 6, 2), dir, torch::kCPU);
   EXPECT_THROW(back.resume(), Error);
+  fs::remove_all(dir);
+}
+
+// std_floor: the run normalises with max(std, floor), saves that std with the model, and a resume
+// may not change it.
+TEST(Trainer, StdFloorNormalisesWithTheFlooredStdAndSavesIt) {
+  const Dataset data = synthetic_dataset(2, 2);
+  std::vector<float> sorted = data.std;
+  std::sort(sorted.begin(), sorted.end());
+  const double floor = sorted[sorted.size() / 2];  // lifts about half of the features
+  ASSERT_LT(sorted.front(), floor);
+  const std::string dir = fresh_dir("floor");
+  RunConfig c = config_for(data, 2, 2);
+  c.train.std_floor = floor;
+  {
+    Trainer t(data, c, dir, torch::kCPU);
+    t.start();
+    ASSERT_EQ(t.run().status, TrainResult::Status::Finished);
+  }
+  MotionModel model = MotionModel::load(dir, torch::kCPU);
+  ASSERT_EQ(model.std.size(), data.std.size());
+  for (size_t d = 0; d < data.std.size(); ++d) EXPECT_FLOAT_EQ(model.std[d], std::max(data.std[d], float(floor))) << d;
+  RunConfig other = config_for(data, 4, 2);  // the same run without the floor
+  Trainer t(data, other, dir, torch::kCPU);
+  EXPECT_THROW(t.resume(), Error);
   fs::remove_all(dir);
 }
 

@@ -81,6 +81,22 @@ TEST(TrainingSet, BatchesArePaddedNormalisedSegmentsWithMasks) {
   }
 }
 
+// A given std (a run's floored one) replaces the data set's; one of another length is refused.
+TEST(TrainingSet, AGivenStdNormalisesInsteadOfTheDataSets) {
+  Dataset data = synthetic_dataset(1, 2);
+  std::vector<float> sd(data.std.size());
+  for (size_t d = 0; d < sd.size(); ++d) sd[d] = 0.5f + 0.25f * float(d % 3);
+  TrainingSet set(data, SampleSource::Pairs, 0, Split::Train, false, sd);
+  TrainRng rng(0);
+  const TrainBatch b = set.batch(0, 2, rng);
+  for (int r = 0; r < 2; ++r) {
+    const Sample& s = data.pairs[size_t(set.item_at(r))];
+    for (int d : {0, 4, 7})
+      EXPECT_NEAR(b.first.x0[r][3][d].item<float>(), (s.frame(3, data.dim)[d] - data.mean[d]) / sd[size_t(d)], 1e-5);
+  }
+  EXPECT_THROW(TrainingSet(data, SampleSource::Pairs, 0, Split::Train, false, std::vector<float>(3, 1.f)), Error);
+}
+
 TEST(TrainingSet, PhrasingsAreDrawnAtRandom) {
   Dataset data = synthetic_dataset(1, 2);
   TrainingSet set(data, SampleSource::Pairs, 0);

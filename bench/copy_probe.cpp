@@ -16,6 +16,7 @@
 #include <cstring>
 #include <string>
 
+#include "probe_args.h"
 #include "cli/cpu_threads.h"
 #include "data/dataset_file.h"
 #include "diffusion/gaussian_diffusion.h"
@@ -29,9 +30,7 @@ namespace {
 using namespace pcmdm;
 
 std::string arg(int argc, char** argv, const char* name, const std::string& fallback) {
-  for (int i = 1; i + 1 < argc; ++i)
-    if (std::strcmp(argv[i], name) == 0) return argv[i + 1];
-  return fallback;
+  return probe_arg(argc, argv, name, fallback);
 }
 
 }  // namespace
@@ -68,7 +67,10 @@ int main(int argc, char** argv) {
       const torch::Tensor order = std::get<1>(max_abs.sort(0, true));
       for (int k = 0; k < 6; ++k) {
         const int64_t d = order[k].item<int64_t>();
-        std::printf("feature %lld: std %.5f, max |x| %.1f\n", (long long)d, data.std[size_t(d)], max_abs[d].item<double>());
+        const int64_t joint = d < 3 ? -1 : (d - 3) / 6;  // motion/features.h: root height, planar velocity, 6D per joint
+        const std::string name = joint < 0 ? "root" : data.skeleton.names.at(size_t(joint));
+        std::printf("feature %lld (%s): std %.5f, max |x| %.1f\n", (long long)d, name.c_str(), data.std[size_t(d)],
+                    max_abs[d].item<double>());
       }
       std::sort(row_ms.begin(), row_ms.end());
       const size_t n = row_ms.size();

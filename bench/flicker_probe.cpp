@@ -23,6 +23,7 @@
 #include "diffusion/gaussian_diffusion.h"
 #include "model/motion_model.h"
 #include "sampling/guided_denoiser.h"
+#include "probe_args.h"
 #include "cli/cpu_threads.h"
 #include "util/error.h"
 
@@ -49,9 +50,7 @@ double nyquist_share(const torch::Tensor& x) {
 }
 
 std::string arg(int argc, char** argv, const char* name, const std::string& fallback) {
-  for (int i = 1; i + 1 < argc; ++i)
-    if (std::strcmp(argv[i], name) == 0) return argv[i + 1];
-  return fallback;
+  return probe_arg(argc, argv, name, fallback);
 }
 
 }  // namespace

@@ -48,9 +48,9 @@ struct DenoiserConfig {
   // The noise level on every frame token, not only on the condition token: W_in x_t (1 + s_t) + b_t,
   // [s_t, b_t] = W_film embed(t), W_film zero at initialisation (so a model trained without it
   // carries over unchanged). With t on the condition token alone, a frame token can only learn
-  // how far to trust its own x_t through attention. Measured: about 10 % lower x0 error at equal
-  // steps, but not the use of x_t at low noise that the shipped network lacks (docs/QUALITY.md,
-  // "Session 16"). Off by default (the paper's network).
+  // how far to trust its own x_t through attention. Measured: about 10 % lower x0 MSE at equal
+  // steps (not in metres), and not the use of x_t at low noise that the shipped network lacks
+  // (docs/QUALITY.md, "Session 16"). Off by default (the paper's network).
   bool time_film = false;
   static constexpr int kSkipTimesteps = 1000;
   bool any_skip() const { return input_skip || skip_data_std > 0; }

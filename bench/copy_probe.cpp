@@ -4,8 +4,8 @@
 // data's own mean (the normalised features' variance, about 1) and copying x_t / sqrt(abar_t).
 // At a fixed t nothing has to tell the network how far to trust x_t, so what is left is whether
 // the architecture passes a frame's own input to its output.
-// First it prints how far the normalised training features reach: the dimensions with the smallest
-// standard deviations and the largest |x| they take, and the spread of a row's mean x^2.
+// First it prints how far the normalised training features reach: the six features with the largest
+// |x| (and their std), the root's and the rotations' deviations, and the spread of a row's mean x^2.
 //
 //   pcmdm_copy_probe --data FILE.pcd [--t 10] [--steps 600] [--latent 128] [--layers 4] [--ff 512]
 //                    [--dropout 0.1] [--lr 4e-4] [--batch 32] [--seed 1] [--std-floor 0]
@@ -25,31 +25,23 @@
 #include "train/training_set.h"
 #include "util/error.h"
 
-namespace {
-
 using namespace pcmdm;
-
-std::string arg(int argc, char** argv, const char* name, const std::string& fallback) {
-  return probe_arg(argc, argv, name, fallback);
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   try {
-    const std::string data_file = arg(argc, argv, "--data", "");
-    check_input(!data_file.empty(), "pcmdm_copy_probe", "--data FILE.pcd is required");
-    const int64_t level = std::stoll(arg(argc, argv, "--t", "10"));
-    const int steps = std::stoi(arg(argc, argv, "--steps", "600"));
-    const int batch_size = std::stoi(arg(argc, argv, "--batch", "32"));
-    const double lr = std::stod(arg(argc, argv, "--lr", "4e-4"));
-    const uint64_t seed = std::stoull(arg(argc, argv, "--seed", "1"));
+    const std::string data_file = probe_arg(argc, argv, "--data", "");
+    check_input(!data_file.empty(), "--data", "a prepared FILE.pcd is required");
+    const int64_t level = probe_number(argc, argv, "--t", 10);
+    const int steps = probe_number(argc, argv, "--steps", 600);
+    const int batch_size = probe_number(argc, argv, "--batch", 32);
+    const double lr = probe_number(argc, argv, "--lr", 4e-4);
+    const uint64_t seed = probe_number(argc, argv, "--seed", 1);
     check_input(level >= 0 && level < 1000, "--t", "must be in 0..999");
-    check_input(steps > 0 && batch_size > 0 && lr > 0, "pcmdm_copy_probe", "--steps, --batch and --lr must be positive");
+    check_input(steps > 0 && batch_size > 0 && lr > 0, "--steps, --batch, --lr", "must be positive");
     configure_cpu_threads();
 
     Dataset data = load_dataset(data_file);
-    const double std_floor = std::stod(arg(argc, argv, "--std-floor", "0"));
+    const double std_floor = probe_number(argc, argv, "--std-floor", 0);
     for (float& sd : data.std) sd = std::max(sd, float(std_floor));
     TrainingSet train(data, SampleSource::Clips, seed);
     TrainingSet held_out(data, SampleSource::Clips, seed, Split::Val);
@@ -72,6 +64,12 @@ int main(int argc, char** argv) {
         std::printf("feature %lld (%s): std %.5f, max |x| %.1f\n", (long long)d, name.c_str(), data.std[size_t(d)],
                     max_abs[d].item<double>());
       }
+      std::vector<float> rotation_std(data.std.begin() + 3, data.std.end());
+      std::sort(rotation_std.begin(), rotation_std.end());
+      const auto below = std::lower_bound(rotation_std.begin(), rotation_std.end(), 0.0035f) - rotation_std.begin();
+      std::printf("root std %.4f %.4f %.4f; rotation features: %td of %zu below 0.0035, smallest %.5f, median %.3f\n",
+                  data.std[0], data.std[1], data.std[2], below, rotation_std.size(), rotation_std.front(),
+                  rotation_std[rotation_std.size() / 2]);
       std::sort(row_ms.begin(), row_ms.end());
       const size_t n = row_ms.size();
       std::printf("a row's mean x^2: median %.2f, p99 %.2f, p99.9 %.2f, max %.2f (%zu rows)\n", row_ms[n / 2],
@@ -79,11 +77,11 @@ int main(int argc, char** argv) {
     }
     DenoiserConfig c;
     c.feature_dim = train.dim();
-    c.latent_dim = std::stoi(arg(argc, argv, "--latent", "128"));
-    c.num_layers = std::stoi(arg(argc, argv, "--layers", "4"));
-    c.ff_dim = std::stoi(arg(argc, argv, "--ff", "512"));
+    c.latent_dim = probe_number(argc, argv, "--latent", 128);
+    c.num_layers = probe_number(argc, argv, "--layers", 4);
+    c.ff_dim = probe_number(argc, argv, "--ff", 512);
     c.num_heads = 4;
-    c.dropout = std::stod(arg(argc, argv, "--dropout", "0.1"));
+    c.dropout = probe_number(argc, argv, "--dropout", 0.1);
     c.past_frames = 0;
     c.text_dim = 8;
     c.validate("pcmdm_copy_probe");

@@ -49,21 +49,18 @@ double nyquist_share(const torch::Tensor& x) {
   return total > 0 ? proj.pow(2).sum().item<double>() / double(x.size(0)) / total : 0.0;
 }
 
-std::string arg(int argc, char** argv, const char* name, const std::string& fallback) {
-  return probe_arg(argc, argv, name, fallback);
-}
 
 }  // namespace
 
 int main(int argc, char** argv) {
   try {
-    const std::string model_dir = arg(argc, argv, "--model", "models/default");
-    const std::string data_file = arg(argc, argv, "--data", "");
-    const std::string prompt = arg(argc, argv, "--prompt", "walk normally");
-    const int frames = std::stoi(arg(argc, argv, "--frames", "90"));
-    const int steps = std::stoi(arg(argc, argv, "--steps", "1000"));
-    const uint64_t seed = std::stoull(arg(argc, argv, "--seed", "1"));
-    const double guidance = std::stod(arg(argc, argv, "--guidance", "2"));
+    const std::string model_dir = probe_arg(argc, argv, "--model", "models/default");
+    const std::string data_file = probe_arg(argc, argv, "--data", "");
+    const std::string prompt = probe_arg(argc, argv, "--prompt", "walk normally");
+    const int frames = probe_number(argc, argv, "--frames", 90);
+    const int steps = probe_number(argc, argv, "--steps", 1000);
+    const uint64_t seed = probe_number(argc, argv, "--seed", 1);
+    const double guidance = probe_number(argc, argv, "--guidance", 2);
     configure_cpu_threads();
     torch::NoGradGuard no_grad;
     MotionModel model = MotionModel::load(model_dir, torch::kCPU);

@@ -3,7 +3,6 @@
 #include <torch/torch.h>
 
 #include <cstdio>
-#include <cstring>
 #include <cstdlib>
 #include <map>
 #include <memory>
@@ -156,10 +155,12 @@ std::string describe(const RunConfig& c) {
                 "; ema %g, warm-up %lld, %s lr, geometric %g/%g/%g, min-SNR %g, history swap/drop %g/%g, text balance %g",
                 t.ema_decay, static_cast<long long>(t.warmup_steps), t.lr_schedule.c_str(), t.lambda_pos, t.lambda_vel,
                 t.lambda_fc, t.min_snr_gamma, t.history_swap_prob, t.history_drop_prob, t.balance_texts);
+  out += extra;
   if (t.std_floor > 0) {
-    std::snprintf(extra + std::strlen(extra), sizeof extra - std::strlen(extra), ", std floor %g", t.std_floor);
+    std::snprintf(extra, sizeof extra, ", std floor %g", t.std_floor);
+    out += extra;
   }
-  return out + extra + (t.mirror ? ", mirror images" : "");
+  return out + (t.mirror ? ", mirror images" : "");
 }
 
 void run_train(const TrainArgs& a) {

@@ -34,9 +34,11 @@ int Sample::n_frames() const {
   return n;
 }
 
-void Dataset::normalise(float* rows, int n_frames) const {
+void Dataset::normalise(float* rows, int n_frames) const { normalise(rows, n_frames, std); }
+
+void Dataset::normalise(float* rows, int n_frames, const std::vector<float>& with_std) const {
   for (int t = 0; t < n_frames; ++t)
-    for (int d = 0; d < dim; ++d) rows[size_t(t) * dim + d] = (rows[size_t(t) * dim + d] - mean[d]) / std[d];
+    for (int d = 0; d < dim; ++d) rows[size_t(t) * dim + d] = (rows[size_t(t) * dim + d] - mean[d]) / with_std[d];
 }
 
 void Dataset::denormalise(float* rows, int n_frames) const {

@@ -58,6 +58,8 @@ struct Dataset {
 
   // z = (x - mean) / std and back, in place, on rows of `dim` floats.
   void normalise(float* rows, int n_frames) const;
+  // The same with another per-feature deviation in place of `std` (a run's floored one).
+  void normalise(float* rows, int n_frames, const std::vector<float>& with_std) const;
   void denormalise(float* rows, int n_frames) const;
 };
 

@@ -43,10 +43,7 @@ TrainingSet::TrainingSet(const Dataset& dataset, SampleSource source, uint64_t s
                   " features");
   const std::vector<float>& sd = std.empty() ? dataset.std : std;
   for (Item& item : items_)
-    for (size_t k = 0; k < item.features.size(); ++k) {
-      const size_t d = k % size_t(dim_);
-      item.features[k] = (item.features[k] - dataset.mean[d]) / sd[d];
-    }
+    dataset.normalise(item.features.data(), int(item.features.size() / size_t(dim_)), sd);
   check_input(!items_.empty(), "dataset " + dataset.name,
               std::string("its ") + split_name(split) + " split has no " +
                   (source == SampleSource::Clips   ? "clips"

@@ -9,6 +9,7 @@
 //
 //   pcmdm_copy_probe --data FILE.pcd [--t 10] [--steps 600] [--latent 128] [--layers 4] [--ff 512]
 //                    [--dropout 0.1] [--lr 4e-4] [--batch 32] [--seed 1] [--std-floor 0]
+//                    [--filter 0] (learned_filter_taps)
 #include <torch/torch.h>
 
 #include <algorithm>
@@ -84,6 +85,7 @@ int main(int argc, char** argv) {
     c.dropout = probe_number(argc, argv, "--dropout", 0.1);
     c.past_frames = 0;
     c.text_dim = 8;
+    c.learned_filter_taps = probe_number(argc, argv, "--filter", 0);
     c.validate("pcmdm_copy_probe");
     torch::manual_seed(seed);
     Denoiser net(c);

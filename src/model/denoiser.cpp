@@ -5,7 +5,8 @@
 //                (with time_film: W_in x_t^j (1 + s_t) + b_t, [s_t, b_t] = W_film embed(t))
 // with a sinusoidal position added per slot, returning x0_hat = W_out(encoder(...)) per frame,
 // or with input_skip x0_hat = sqrt(abar_t) x_t + sqrt(1 - abar_t) W_out(encoder(...)), or the
-// Wiener blend x0_hat = F + G_w * (c (x_t / sqrt(abar_t) - F)) (G_w = 1 unless skip_smooth_frames).
+// Wiener blend x0_hat = F + G_w * (c (x_t / sqrt(abar_t) - F)) (G_w = 1 unless skip_smooth_frames),
+// or with learned_filter_taps x0_hat = F + k_z * (x_t - sqrt(abar_t) F), k_z = W_filter z_t.
 #include <cmath>
 
 #include "diffusion/gaussian_diffusion.h"
@@ -67,6 +68,13 @@ DenoiserImpl::DenoiserImpl(const DenoiserConfig& config) : config_(config) {
     time_film_->weight.zero_();
     time_film_->bias.zero_();
   }
+  if (config_.learned_filter_taps > 0) {
+    learned_filter_ =
+        register_module("learned_filter", nn::Linear(d, int64_t(config_.feature_dim) * config_.learned_filter_taps));
+    torch::NoGradGuard no_grad;  // zero: the network starts as the x0 network without it
+    learned_filter_->weight.zero_();
+    learned_filter_->bias.zero_();
+  }
   positions_ = register_buffer("positions", sinusoidal(torch::arange(config_.num_slots(), torch::kFloat32), d));
   dropout_ = register_module("dropout", nn::Dropout(config_.dropout));
   // Post-LN (MDM's and the authors' layer; LibTorch's C++ layer has no norm_first option).
@@ -77,8 +85,13 @@ DenoiserImpl::DenoiserImpl(const DenoiserConfig& config) : config_(config) {
   encoder_ =
       register_module("encoder", nn::TransformerEncoder(nn::TransformerEncoderOptions(layer, config_.num_layers)));
   output_proj_ = register_module("output_proj", nn::Linear(d, config_.feature_dim));
+  const Schedule schedule = make_schedule(cosine_betas(DenoiserConfig::kSkipTimesteps));
+  if (config_.learned_filter_taps > 0) {
+    std::vector<float> sqrt_abar;
+    for (const double abar : schedule.alphas_cumprod) sqrt_abar.push_back(float(std::sqrt(abar)));
+    sqrt_abar_ = torch::tensor(sqrt_abar);
+  }
   if (config_.any_skip()) {
-    const Schedule schedule = make_schedule(cosine_betas(DenoiserConfig::kSkipTimesteps));
     std::vector<float> table;  // [timestep][a, b, w][feature]
     for (const double abar : schedule.alphas_cumprod) {
       const double sigma2 = (1.0 - abar) / abar;
@@ -100,9 +113,11 @@ DenoiserImpl::DenoiserImpl(const DenoiserConfig& config) : config_(config) {
   }
 }
 
-// Each row's (a, b, w) per feature [B, 3, D]. Timesteps are checked where they already are on the host; on an
-// accelerator they are clamped instead, as reading them back would stall every step.
-torch::Tensor DenoiserImpl::skip_coefficients(const torch::Tensor& timesteps, const torch::Device& device) const {
+// Each row's entry of a per-timestep table (the skip's (a, b, w) per feature [B, 3, D], or sqrt(abar_t) [B]).
+// Timesteps are checked where they already are on the host; on an accelerator they are clamped
+// instead, as reading them back would stall every step.
+torch::Tensor DenoiserImpl::per_timestep(const torch::Tensor& table, const torch::Tensor& timesteps,
+                                         const torch::Device& device) const {
   torch::Tensor t = timesteps.to(torch::kInt64);
   if (t.device().is_cpu()) {
     const int64_t lo = t.min().item<int64_t>(), hi = t.max().item<int64_t>();
@@ -111,17 +126,31 @@ torch::Tensor DenoiserImpl::skip_coefficients(const torch::Tensor& timesteps, co
                   "timestep " + std::to_string(v) + " is outside the input skip's 0.." +
                       std::to_string(DenoiserConfig::kSkipTimesteps - 1));
   }
-  return skip_table_.to(device).index_select(0, t.to(device).clamp(0, DenoiserConfig::kSkipTimesteps - 1));
+  return table.to(device).index_select(0, t.to(device).clamp(0, DenoiserConfig::kSkipTimesteps - 1));
+}
+
+// k_z * r: each row's own FIR filter per feature over frames, taps [B, D, K] = W_filter z_t,
+// centred, zero beyond the clip (the residual is zero at padding frames). The taps differ per row
+// and feature, so as a convolution this would be B x D groups of one channel; a product with the
+// frames' windows is plainer.
+torch::Tensor DenoiserImpl::filtered_correction(const torch::Tensor& residual, const torch::Tensor& condition) {
+  const int64_t batch = residual.size(0), dim = residual.size(2), taps = config_.learned_filter_taps;
+  const torch::Tensor kernel = learned_filter_->forward(condition).view({batch, dim, taps});
+  const torch::Tensor windows =  // [B, T, D, K]: frame j's window j - K/2 .. j + K/2
+      torch::constant_pad_nd(residual, {0, 0, taps / 2, taps / 2}).unfold(1, taps, 1);
+  return (windows * kernel.unsqueeze(1)).sum(-1);
 }
 
 void DenoiserImpl::to(torch::Device device, torch::Dtype dtype, bool non_blocking) {
   torch::nn::Module::to(device, dtype, non_blocking);
   if (skip_table_.defined()) skip_table_ = skip_table_.to(device);
+  if (sqrt_abar_.defined()) sqrt_abar_ = sqrt_abar_.to(device);
 }
 
 void DenoiserImpl::to(torch::Device device, bool non_blocking) {
   torch::nn::Module::to(device, non_blocking);
   if (skip_table_.defined()) skip_table_ = skip_table_.to(device);
+  if (sqrt_abar_.defined()) sqrt_abar_ = sqrt_abar_.to(device);
 }
 
 // embed(t): MDM's TimestepEmbedder (sinusoid -> Linear, SiLU, Linear).
@@ -142,7 +171,8 @@ torch::Tensor DenoiserImpl::forward(const torch::Tensor& x_t, const torch::Tenso
   const int64_t first_frame_slot = h > 0 ? h + 2 : 1;
 
   const torch::Tensor time = time_embedding(timesteps);  // [B, d]
-  std::vector<torch::Tensor> tokens = {(time + text_proj_->forward(text_emb)).unsqueeze(1)};  // z_t
+  const torch::Tensor condition = time + text_proj_->forward(text_emb);  // z_t
+  std::vector<torch::Tensor> tokens = {condition.unsqueeze(1)};
   std::vector<torch::Tensor> ignore = {torch::zeros({batch, 1}, bool_opts)};
   std::vector<torch::Tensor> slots = {positions_.slice(0, 0, 1)};
   if (h > 0 && past.defined()) {  // rows without a past keep the slots, masked out
@@ -165,8 +195,13 @@ torch::Tensor DenoiserImpl::forward(const torch::Tensor& x_t, const torch::Tenso
   const torch::Tensor seq = dropout_->forward(torch::cat(tokens, 1) + torch::cat(slots, 0).unsqueeze(0));
   const torch::Tensor out = encoder_->forward(seq.transpose(0, 1), {}, torch::cat(ignore, 1));  // [S, B, d]
   const torch::Tensor f = output_proj_->forward(out.slice(0, out.size(0) - frames).transpose(0, 1));
+  if (config_.learned_filter_taps > 0) {
+    const torch::Tensor sqrt_abar = per_timestep(sqrt_abar_, timesteps, f.device()).to(f.scalar_type()).view({batch, 1, 1});
+    const torch::Tensor residual = (x - sqrt_abar * f).masked_fill(real.logical_not().unsqueeze(-1), 0.0);
+    return f + filtered_correction(residual, condition);
+  }
   if (!config_.any_skip()) return f;
-  const torch::Tensor k = skip_coefficients(timesteps, f.device()).to(f.scalar_type());  // [B, 3, D]
+  const torch::Tensor k = per_timestep(skip_table_, timesteps, f.device()).to(f.scalar_type());  // [B, 3, D]
   const torch::Tensor a = k.select(1, 0).unsqueeze(1), b = k.select(1, 1).unsqueeze(1);
   if (config_.skip_smooth_frames == 0.0) return a * x + b * f;
   const int64_t radius = int64_t(std::ceil(3.0 * config_.skip_smooth_frames));

@@ -52,6 +52,15 @@ struct DenoiserConfig {
   // steps (not in metres), and not the use of x_t at low noise that the shipped network lacks
   // (docs/QUALITY.md, "Session 16"). Off by default (the paper's network).
   bool time_film = false;
+  // > 0: a learned Wiener filter over frames corrects the network from what x_t still holds,
+  // x0_hat = F + k_z * (x_t - sqrt(abar_t) F), with k_z [D, taps] = W_filter z_t one short FIR
+  // filter per feature, chosen by the condition token z_t (noise level and text), W_filter zero at
+  // initialisation (so a trained x0 network carries over unchanged). The session-14 smoothed blend
+  // with its gains and widths learned per feature, noise level and text instead of set by formula:
+  // the filter learns how much of x_t's residual is motion (slow) and how much noise (white), and
+  // a linear map of z_t learns in few steps what the transformer is slow at (docs/QUALITY.md,
+  // "Session 17"). Odd, at most 31; 0 = off. Not with the skips above.
+  int learned_filter_taps = 0;
   static constexpr int kSkipTimesteps = 1000;
   bool any_skip() const { return input_skip || skip_data_std > 0; }
 
@@ -71,7 +80,8 @@ class DenoiserImpl : public torch::nn::Module {
   // x_t [B, T, D]; timesteps [B] int64; text_emb [B, text_dim] (zeros = unconditional);
   // past [B, h, D] or undefined; has_past [B] bool or undefined (all true when past is given);
   // frame_mask [B, T] bool, true = real frame, or undefined (all real). Returns x0_hat [B, T, D]
-  // (with input_skip or skip_data_std, the network's output mixed with x_t as in the config)
+  // (with input_skip, skip_data_std or learned_filter_taps, the network's output mixed with x_t as
+  // in the config)
   // (values at padding frames are meaningless). With past_frames = 0 (MDM) past is ignored.
   // A row's output does not depend on padding frames, on its past when has_past is false, nor on
   // the other rows of the batch. Throws BadInput for shapes that do not fit the config (e.g. T
@@ -93,17 +103,20 @@ class DenoiserImpl : public torch::nn::Module {
   // submodules are registered in the .cpp
   torch::nn::Linear input_proj_{nullptr}, output_proj_{nullptr}, text_proj_{nullptr};
   torch::nn::Linear past_proj_{nullptr};
-  torch::nn::Linear time_film_{nullptr};  // only with config.time_film
+  torch::nn::Linear time_film_{nullptr};       // only with config.time_film
+  torch::nn::Linear learned_filter_{nullptr};  // only with config.learned_filter_taps
   torch::nn::Sequential time_mlp_{nullptr};
   torch::Tensor separator_, positions_;
   // [kSkipTimesteps, 3, feature_dim]: per timestep and feature a, b, w with x0_hat = a x_t + b F, or F + G_w * (a x_t - (1 - b) F)
   // when smoothing. Not a buffer (the weights file is the same either way); kept on the device of
   // the last call so that a step reads its coefficients without a host sync.
   torch::Tensor skip_table_;
+  torch::Tensor sqrt_abar_;  // [kSkipTimesteps] for the learned filter's residual, kept like skip_table_
   torch::nn::Dropout dropout_{nullptr};
   torch::nn::TransformerEncoder encoder_{nullptr};
 
-  torch::Tensor skip_coefficients(const torch::Tensor& timesteps, const torch::Device& device) const;
+  torch::Tensor per_timestep(const torch::Tensor& table, const torch::Tensor& timesteps, const torch::Device& device) const;
+  torch::Tensor filtered_correction(const torch::Tensor& residual, const torch::Tensor& condition);
   torch::Tensor time_embedding(const torch::Tensor& timesteps);
   void check_inputs(const torch::Tensor& x_t, const torch::Tensor& timesteps, const torch::Tensor& text_emb,
                     const torch::Tensor& past, const torch::Tensor& has_past, const torch::Tensor& frame_mask) const;

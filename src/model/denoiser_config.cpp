@@ -38,6 +38,7 @@ nlohmann::json DenoiserConfig::to_json() const {
   if (skip_smooth_frames > 0) j["skip_smooth_frames"] = skip_smooth_frames;
   if (skip_root_data_std > 0) j["skip_root_data_std"] = skip_root_data_std;
   if (time_film) j["time_film"] = true;
+  if (learned_filter_taps > 0) j["learned_filter_taps"] = learned_filter_taps;
   return j;
 }
 
@@ -76,7 +77,9 @@ DenoiserConfig DenoiserConfig::from_json(const nlohmann::json& j, const std::str
     else if (key == "time_film") {
       check_input(v.is_boolean(), where, "\"time_film\" must be true or false, got " + v.dump());
       c.time_film = v.get<bool>();
-    } else
+    } else if (key == "learned_filter_taps")
+      c.learned_filter_taps = read_int(v, where, key);
+    else
       fail_input(where, "unknown key \"" + key + "\"");
   }
   c.validate(where);
@@ -122,6 +125,12 @@ void DenoiserConfig::validate(const std::string& where) const {
               "skip_root_data_std = " + std::to_string(skip_root_data_std) + " is outside [0, 10] (0 = off)");
   check_input(skip_root_data_std == 0.0 || (skip_data_std > 0 && feature_dim > 3), where,
               "skip_root_data_std is the Wiener blend's sd for the root features: it needs skip_data_std > 0");
+  check_range(learned_filter_taps, 0, 31, where, "learned_filter_taps");
+  check_input(learned_filter_taps == 0 || learned_filter_taps % 2 == 1, where,
+              "learned_filter_taps must be odd (a filter centred on its frame), got " +
+                  std::to_string(learned_filter_taps));
+  check_input(learned_filter_taps == 0 || !any_skip(), where,
+              "learned_filter_taps and the input skips both mix x_t into the output: choose one");
 }
 
 }  // namespace pcmdm

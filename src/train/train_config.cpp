@@ -266,13 +266,20 @@ std::string resume_conflict(const RunConfig& stored, const RunConfig& resumed) {
     a.erase(free_key);
     b.erase(free_key);
   }
+  // So may the moving average's decay, as long as there is one on both sides (the same tensors).
+  if (stored.train.ema_decay > 0 && resumed.train.ema_decay > 0) {
+    a.erase("ema_decay");
+    b.erase("ema_decay");
+  }
   const nlohmann::json data_a = {{"fingerprint", stored.data.value("fingerprint", "")}},
                        data_b = {{"fingerprint", resumed.data.value("fingerprint", "")}};
   // An input skip changes what the same weights compute, not their shapes: switching it on is a
-  // fine-tuning branch too. So is switching time_film on (its weights start at zero); switching it
-  // off would drop trained weights, which the checkpoint's loader refuses.
+  // fine-tuning branch too. So is switching time_film or the learned filter on (their weights
+  // start at zero); switching them off would drop trained weights, which the checkpoint's loader
+  // refuses.
   nlohmann::json net_a = stored.denoiser.to_json(), net_b = resumed.denoiser.to_json();
   if (!stored.denoiser.time_film) net_b.erase("time_film");
+  if (stored.denoiser.learned_filter_taps == 0) net_b.erase("learned_filter_taps");
   for (const char* skip_key : {"input_skip", "skip_data_std", "skip_smooth_frames", "skip_root_data_std"}) {
     net_a.erase(skip_key);
     net_b.erase(skip_key);

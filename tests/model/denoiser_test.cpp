@@ -289,6 +289,68 @@ TEST(Denoiser, TimeFilmIsOffByDefaultAndWrittenOnlyWhenOn) {
   EXPECT_THROW(DenoiserConfig::from_json(bad), Error);
 }
 
+// The learned filter starts as the plain network (its weights are zero, so a trained x0 network
+// carries over); its taps then correct F from x_t's residual r = x_t - sqrt(abar_t) F, per feature,
+// over neighbouring frames, with each row's own filter and nothing from padding frames.
+TEST(Denoiser, LearnedFilterStartsAsThePlainNetworkAndThenCorrectsFromXtsResidual) {
+  torch::NoGradGuard no_grad;
+  Denoiser plain = make_eval_model();
+  DenoiserConfig c = small_config();
+  c.learned_filter_taps = 3;
+  Denoiser filtered = with_weights_of(plain, c);
+  EXPECT_EQ(filtered->named_parameters(true).size(), plain->named_parameters(true).size() + 2);
+  EXPECT_EQ(plain->named_buffers(true).size(), filtered->named_buffers(true).size());  // no new buffer
+  const torch::Tensor x_t = randn({3, 9, kD}), text = randn({3, kText}), past = randn({3, kPast, kD});
+  const torch::Tensor t = steps({0, 500, 999});
+  const torch::Tensor f = plain->forward(x_t, t, text, past);
+  EXPECT_LT(max_abs(filtered->forward(x_t, t, text, past) - f), kSame);
+
+  // Taps (0.25, 0.5, 0.25) on every feature, whatever the condition: x0_hat = F + taps * r.
+  auto params = filtered->named_parameters(true);
+  params["learned_filter.bias"].copy_(torch::tensor({0.25f, 0.5f, 0.25f}).repeat({kD}));
+  const torch::Tensor out = filtered->forward(x_t, t, text, past);
+  const Schedule s = make_schedule(cosine_betas(1000));
+  for (int64_t row = 0; row < 3; ++row) {
+    const double sqrt_abar = std::sqrt(s.alphas_cumprod[size_t(t[row].item<int64_t>())]);
+    const torch::Tensor r = x_t[row] - sqrt_abar * f[row];  // [T, D]
+    const torch::Tensor padded = torch::cat({torch::zeros_like(r.slice(0, 0, 1)), r, torch::zeros_like(r.slice(0, 0, 1))});
+    const torch::Tensor expected =
+        f[row] + 0.25 * padded.slice(0, 0, 9) + 0.5 * padded.slice(0, 1, 10) + 0.25 * padded.slice(0, 2, 11);
+    EXPECT_LT(max_abs(out[row] - expected), kSame) << "row " << row;
+  }
+
+  // Taps chosen by the condition: a row alone gives what it gives in the batch, and padding
+  // frames (even NaN) do not reach the real frames through the filter.
+  params["learned_filter.weight"].normal_(0.0, 0.3);
+  const torch::Tensor moved = filtered->forward(x_t, t, text, past);
+  EXPECT_GT(max_abs(moved - out), 1e-3);
+  const torch::Tensor alone = filtered->forward(x_t.slice(0, 1, 2), t.slice(0, 1, 2), text.slice(0, 1, 2), past.slice(0, 1, 2));
+  EXPECT_LT(max_abs(alone[0] - moved[1]), kSame);
+  const torch::Tensor mask =
+      torch::cat({torch::ones({3, 9}), torch::zeros({3, 4})}, 1).to(torch::kBool).to(test_device());
+  const torch::Tensor garbage =
+      torch::cat({x_t, torch::full({3, 4, kD}, std::numeric_limits<float>::quiet_NaN()).to(test_device())}, 1);
+  EXPECT_LT(max_abs(filtered->forward(garbage, t, text, past, {}, mask).slice(1, 0, 9) - moved), kSame);
+  EXPECT_THROW(filtered->forward(x_t, steps({0, 500, 1000}), text, past), Error);
+}
+
+TEST(Denoiser, LearnedFilterIsCheckedAndWrittenOnlyWhenOn) {
+  DenoiserConfig c = small_config();
+  EXPECT_EQ(c.learned_filter_taps, 0);
+  EXPECT_FALSE(c.to_json().contains("learned_filter_taps"));
+  c.learned_filter_taps = 5;
+  EXPECT_EQ(c.to_json()["learned_filter_taps"], 5);
+  EXPECT_EQ(DenoiserConfig::from_json(c.to_json()).learned_filter_taps, 5);
+  for (const nlohmann::json& v : {nlohmann::json(4), nlohmann::json(-1), nlohmann::json(33), nlohmann::json("5")}) {
+    nlohmann::json bad = c.to_json();
+    bad["learned_filter_taps"] = v;
+    EXPECT_THROW(DenoiserConfig::from_json(bad), Error) << v.dump();
+  }
+  nlohmann::json two = c.to_json();
+  two["input_skip"] = true;  // both mix x_t into the output
+  EXPECT_THROW(DenoiserConfig::from_json(two), Error);
+}
+
 // The Wiener blend: x0_hat = c x_t / sqrt(abar) + (1 - c) F, c = sd^2 / (sigma^2 + sd^2); F is the
 // same weights' plain output, so at high noise the blend is the x0 network and at low noise x_t.
 TEST(Denoiser, SkipDataStdBlendsXtByTheNoiseToDataRatio) {

@@ -81,6 +81,18 @@ TEST(TrainConfig, ASectionOverridesOnlyTheKeysItNames) {
   film.denoiser.time_film = true;
   EXPECT_EQ(resume_conflict(stored, film), "");
   EXPECT_NE(resume_conflict(film, stored).find("time_film"), std::string::npos);  // not off again
+  RunConfig faster = stored;  // the moving average's decay may change, not whether there is one
+  faster.train.ema_decay = 0.99;
+  EXPECT_EQ(resume_conflict(stored, faster), "");
+  faster.train.ema_decay = 0.0;
+  EXPECT_NE(resume_conflict(stored, faster).find("ema_decay"), std::string::npos);
+  RunConfig filtered = stored;  // and the learned filter (its weights start at zero too)
+  filtered.denoiser.learned_filter_taps = 5;
+  EXPECT_EQ(resume_conflict(stored, filtered), "");
+  EXPECT_NE(resume_conflict(filtered, stored).find("learned_filter_taps"), std::string::npos);
+  RunConfig wider_filter = filtered;  // its width shapes its weights
+  wider_filter.denoiser.learned_filter_taps = 7;
+  EXPECT_NE(resume_conflict(filtered, wider_filter).find("learned_filter_taps"), std::string::npos);
   RunConfig floored = stored;  // nor a change of the normalisation's floor (the weights are tied to it)
   floored.train.std_floor = 0.01;
   EXPECT_NE(resume_conflict(stored, floored), "");

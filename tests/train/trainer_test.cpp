@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 
 #include "model/motion_model.h"
 #include "test_support.h"
@@ -233,34 +234,42 @@ TEST(Trainer, ResumingWithDifferentSettingsIsRefused) {
   fs::remove_all(dir);
 }
 
-// A branch that switches time_film on starts from the trained network (its new weights at zero,
-// the rest as stored) and trains them; switching it off again would drop them and is refused.
-TEST(Trainer, TimeFilmSwitchedOnAtResumeStartsFromTheTrainedNetwork) {
+// A branch that switches time_film or the learned filter on starts from the trained network (the
+// new weights at zero, the rest as stored) and trains them; switching it off again would drop them
+// and is refused.
+TEST(Trainer, BranchAddsSwitchedOnAtResumeStartFromTheTrainedNetwork) {
   const Dataset data = synthetic_dataset(2, 2);
-  const std::string dir = fresh_dir("film");
-  std::map<std::string, torch::Tensor> trained;
-  {
-    Trainer t(data, config_for(data, 2, 2), dir, torch::kCPU);
-    t.start();
-    t.run();
-    trained = weights(t);
+  const std::vector<std::pair<std::string, std::function<void(DenoiserConfig&)>>> branches = {
+      {"time_film", [](DenoiserConfig& c) { c.time_film = true; }},
+      {"learned_filter", [](DenoiserConfig& c) { c.learned_filter_taps = 3; }}};
+  for (const auto& [module, switch_on] : branches) {
+    SCOPED_TRACE(module);
+    const std::string dir = fresh_dir(module);
+    std::map<std::string, torch::Tensor> trained;
+    {
+      Trainer t(data, config_for(data, 2, 2), dir, torch::kCPU);
+      t.start();
+      t.run();
+      trained = weights(t);
+    }
+    RunConfig branch = config_for(data, 4, 2);
+    switch_on(branch.denoiser);
+    const std::string added = "d." + module + ".weight";
+    {
+      Trainer t(data, branch, dir, torch::kCPU);
+      t.resume();
+      EXPECT_EQ(t.step(), 2);
+      const auto resumed = weights(t);
+      for (const auto& [name, w] : trained) EXPECT_TRUE(w.equal(resumed.at(name))) << name << " differs";
+      ASSERT_TRUE(resumed.count(added));
+      EXPECT_EQ(resumed.at(added).abs().max().item<double>(), 0.0);
+      ASSERT_EQ(t.run().status, TrainResult::Status::Finished);
+      EXPECT_GT(weights(t).at(added).abs().max().item<double>(), 0.0);
+    }
+    Trainer back(data, config_for(data, 6, 2), dir, torch::kCPU);
+    EXPECT_THROW(back.resume(), Error);
+    fs::remove_all(dir);
   }
-  RunConfig film = config_for(data, 4, 2);
-  film.denoiser.time_film = true;
-  {
-    Trainer t(data, film, dir, torch::kCPU);
-    t.resume();
-    EXPECT_EQ(t.step(), 2);
-    const auto resumed = weights(t);
-    for (const auto& [name, w] : trained) EXPECT_TRUE(w.equal(resumed.at(name))) << name << " differs";
-    ASSERT_TRUE(resumed.count("d.time_film.weight"));
-    EXPECT_EQ(resumed.at("d.time_film.weight").abs().max().item<double>(), 0.0);
-    ASSERT_EQ(t.run().status, TrainResult::Status::Finished);
-    EXPECT_GT(weights(t).at("d.time_film.weight").abs().max().item<double>(), 0.0);
-  }
-  Trainer back(data, config_for(data, 6, 2), dir, torch::kCPU);
-  EXPECT_THROW(back.resume(), Error);
-  fs::remove_all(dir);
 }
 
 // std_floor: the run normalises with max(std, floor), saves that std with the model, and a resume

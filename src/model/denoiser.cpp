@@ -6,7 +6,8 @@
 // with a sinusoidal position added per slot, returning x0_hat = W_out(encoder(...)) per frame,
 // or with input_skip x0_hat = sqrt(abar_t) x_t + sqrt(1 - abar_t) W_out(encoder(...)), or the
 // Wiener blend x0_hat = F + G_w * (c (x_t / sqrt(abar_t) - F)) (G_w = 1 unless skip_smooth_frames),
-// or with learned_filter_taps x0_hat = F + k_z * (x_t - sqrt(abar_t) F), k_z = W_filter z_t.
+// or with learned_filter_taps x0_hat = F + g_t k_z * (x_t - sqrt(abar_t) F), k_z = W_filter z_t,
+// g_t = 1, or c_t / sqrt(abar_t) with learned_filter_data_std.
 #include <cmath>
 
 #include "diffusion/gaussian_diffusion.h"
@@ -87,9 +88,14 @@ DenoiserImpl::DenoiserImpl(const DenoiserConfig& config) : config_(config) {
   output_proj_ = register_module("output_proj", nn::Linear(d, config_.feature_dim));
   const Schedule schedule = make_schedule(cosine_betas(DenoiserConfig::kSkipTimesteps));
   if (config_.learned_filter_taps > 0) {
-    std::vector<float> sqrt_abar;
-    for (const double abar : schedule.alphas_cumprod) sqrt_abar.push_back(float(std::sqrt(abar)));
-    sqrt_abar_ = torch::tensor(sqrt_abar);
+    std::vector<float> table;  // [timestep][sqrt(abar_t), gain]
+    const double sd = config_.learned_filter_data_std;
+    for (const double abar : schedule.alphas_cumprod) {
+      const double sigma2 = (1.0 - abar) / abar;
+      table.push_back(float(std::sqrt(abar)));
+      table.push_back(sd > 0 ? float(sd * sd / (sigma2 + sd * sd) / std::sqrt(abar)) : 1.0f);
+    }
+    filter_table_ = torch::tensor(table).view({DenoiserConfig::kSkipTimesteps, 2});
   }
   if (config_.any_skip()) {
     std::vector<float> table;  // [timestep][a, b, w][feature]
@@ -144,13 +150,13 @@ torch::Tensor DenoiserImpl::filtered_correction(const torch::Tensor& residual, c
 void DenoiserImpl::to(torch::Device device, torch::Dtype dtype, bool non_blocking) {
   torch::nn::Module::to(device, dtype, non_blocking);
   if (skip_table_.defined()) skip_table_ = skip_table_.to(device);
-  if (sqrt_abar_.defined()) sqrt_abar_ = sqrt_abar_.to(device);
+  if (filter_table_.defined()) filter_table_ = filter_table_.to(device);
 }
 
 void DenoiserImpl::to(torch::Device device, bool non_blocking) {
   torch::nn::Module::to(device, non_blocking);
   if (skip_table_.defined()) skip_table_ = skip_table_.to(device);
-  if (sqrt_abar_.defined()) sqrt_abar_ = sqrt_abar_.to(device);
+  if (filter_table_.defined()) filter_table_ = filter_table_.to(device);
 }
 
 // embed(t): MDM's TimestepEmbedder (sinusoid -> Linear, SiLU, Linear).
@@ -196,9 +202,9 @@ torch::Tensor DenoiserImpl::forward(const torch::Tensor& x_t, const torch::Tenso
   const torch::Tensor out = encoder_->forward(seq.transpose(0, 1), {}, torch::cat(ignore, 1));  // [S, B, d]
   const torch::Tensor f = output_proj_->forward(out.slice(0, out.size(0) - frames).transpose(0, 1));
   if (config_.learned_filter_taps > 0) {
-    const torch::Tensor sqrt_abar = per_timestep(sqrt_abar_, timesteps, f.device()).to(f.scalar_type()).view({batch, 1, 1});
-    const torch::Tensor residual = (x - sqrt_abar * f).masked_fill(real.logical_not().unsqueeze(-1), 0.0);
-    return f + filtered_correction(residual, condition);
+    const torch::Tensor k = per_timestep(filter_table_, timesteps, f.device()).to(f.scalar_type()).view({batch, 2, 1, 1});
+    const torch::Tensor residual = (x - k.select(1, 0) * f).masked_fill(real.logical_not().unsqueeze(-1), 0.0);
+    return f + k.select(1, 1) * filtered_correction(residual, condition);
   }
   if (!config_.any_skip()) return f;
   const torch::Tensor k = per_timestep(skip_table_, timesteps, f.device()).to(f.scalar_type());  // [B, 3, D]

@@ -61,6 +61,12 @@ struct DenoiserConfig {
   // a linear map of z_t learns in few steps what the transformer is slow at (docs/QUALITY.md,
   // "Session 17"). Odd, at most 31; 0 = off. Not with the skips above.
   int learned_filter_taps = 0;
+  // > 0 (with learned_filter_taps): the filter's output scaled by the Wiener blend's gain,
+  // x0_hat = F + c_t k_z * (x_t / sqrt(abar_t) - F), c_t = sd^2 / (sigma_t^2 + sd^2) as for
+  // skip_data_std: the filter is then off where the noise is far above sd (t >= 500 for sd = 0.22,
+  // where the text and the pose are decided and the ungated filter passed noise), and k_z = identity
+  // is the plain blend. 0 = ungated.
+  double learned_filter_data_std = 0.0;
   static constexpr int kSkipTimesteps = 1000;
   bool any_skip() const { return input_skip || skip_data_std > 0; }
 
@@ -111,7 +117,7 @@ class DenoiserImpl : public torch::nn::Module {
   // when smoothing. Not a buffer (the weights file is the same either way); kept on the device of
   // the last call so that a step reads its coefficients without a host sync.
   torch::Tensor skip_table_;
-  torch::Tensor sqrt_abar_;  // [kSkipTimesteps] for the learned filter's residual, kept like skip_table_
+  torch::Tensor filter_table_;  // [kSkipTimesteps, 2]: sqrt(abar_t) and the filter's gain, kept like skip_table_
   torch::nn::Dropout dropout_{nullptr};
   torch::nn::TransformerEncoder encoder_{nullptr};
 

@@ -39,6 +39,7 @@ nlohmann::json DenoiserConfig::to_json() const {
   if (skip_root_data_std > 0) j["skip_root_data_std"] = skip_root_data_std;
   if (time_film) j["time_film"] = true;
   if (learned_filter_taps > 0) j["learned_filter_taps"] = learned_filter_taps;
+  if (learned_filter_data_std > 0) j["learned_filter_data_std"] = learned_filter_data_std;
   return j;
 }
 
@@ -79,6 +80,8 @@ DenoiserConfig DenoiserConfig::from_json(const nlohmann::json& j, const std::str
       c.time_film = v.get<bool>();
     } else if (key == "learned_filter_taps")
       c.learned_filter_taps = read_int(v, where, key);
+    else if (key == "learned_filter_data_std")
+      c.learned_filter_data_std = read_double(v, where, key);
     else
       fail_input(where, "unknown key \"" + key + "\"");
   }
@@ -131,6 +134,10 @@ void DenoiserConfig::validate(const std::string& where) const {
                   std::to_string(learned_filter_taps));
   check_input(learned_filter_taps == 0 || !any_skip(), where,
               "learned_filter_taps and the input skips both mix x_t into the output: choose one");
+  check_input(std::isfinite(learned_filter_data_std) && learned_filter_data_std >= 0.0 && learned_filter_data_std <= 10.0,
+              where, "learned_filter_data_std = " + std::to_string(learned_filter_data_std) + " is outside [0, 10] (0 = off)");
+  check_input(learned_filter_data_std == 0.0 || learned_filter_taps > 0, where,
+              "learned_filter_data_std gates the learned filter: it needs learned_filter_taps > 0");
 }
 
 }  // namespace pcmdm

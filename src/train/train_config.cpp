@@ -280,7 +280,8 @@ std::string resume_conflict(const RunConfig& stored, const RunConfig& resumed) {
   nlohmann::json net_a = stored.denoiser.to_json(), net_b = resumed.denoiser.to_json();
   if (!stored.denoiser.time_film) net_b.erase("time_film");
   if (stored.denoiser.learned_filter_taps == 0) net_b.erase("learned_filter_taps");
-  for (const char* skip_key : {"input_skip", "skip_data_std", "skip_smooth_frames", "skip_root_data_std"}) {
+  for (const char* skip_key :
+       {"input_skip", "skip_data_std", "skip_smooth_frames", "skip_root_data_std", "learned_filter_data_std"}) {
     net_a.erase(skip_key);
     net_b.erase(skip_key);
   }

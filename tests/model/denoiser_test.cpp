@@ -334,6 +334,24 @@ TEST(Denoiser, LearnedFilterStartsAsThePlainNetworkAndThenCorrectsFromXtsResidua
   EXPECT_THROW(filtered->forward(x_t, steps({0, 500, 1000}), text, past), Error);
 }
 
+// Gated by sd, the learned filter's correction is the Wiener blend's gain times its taps: with the
+// identity as its taps it is the plain blend (skip_data_std = sd) of the same weights.
+TEST(Denoiser, LearnedFilterGatedBySdWithIdentityTapsIsTheWienerBlend) {
+  torch::NoGradGuard no_grad;
+  Denoiser plain = make_eval_model();
+  DenoiserConfig c = small_config();
+  c.learned_filter_taps = 3;
+  c.learned_filter_data_std = 0.22;
+  Denoiser gated = with_weights_of(plain, c);
+  gated->named_parameters(true)["learned_filter.bias"].copy_(torch::tensor({0.0f, 1.0f, 0.0f}).repeat({kD}));
+  DenoiserConfig b = small_config();
+  b.skip_data_std = 0.22;
+  Denoiser blend = with_weights_of(plain, b);
+  const torch::Tensor x_t = randn({4, 9, kD}), text = randn({4, kText}), past = randn({4, kPast, kD});
+  const torch::Tensor t = steps({0, 100, 500, 999});
+  EXPECT_LT(max_abs(gated->forward(x_t, t, text, past) - blend->forward(x_t, t, text, past)), 1e-4);
+}
+
 TEST(Denoiser, LearnedFilterIsCheckedAndWrittenOnlyWhenOn) {
   DenoiserConfig c = small_config();
   EXPECT_EQ(c.learned_filter_taps, 0);
@@ -349,6 +367,17 @@ TEST(Denoiser, LearnedFilterIsCheckedAndWrittenOnlyWhenOn) {
   nlohmann::json two = c.to_json();
   two["input_skip"] = true;  // both mix x_t into the output
   EXPECT_THROW(DenoiserConfig::from_json(two), Error);
+  EXPECT_FALSE(c.to_json().contains("learned_filter_data_std"));
+  c.learned_filter_data_std = 0.22;
+  EXPECT_DOUBLE_EQ(DenoiserConfig::from_json(c.to_json()).learned_filter_data_std, 0.22);
+  for (const nlohmann::json& v : {nlohmann::json(-0.1), nlohmann::json(11), nlohmann::json("0.2")}) {
+    nlohmann::json bad = c.to_json();
+    bad["learned_filter_data_std"] = v;
+    EXPECT_THROW(DenoiserConfig::from_json(bad), Error) << v.dump();
+  }
+  nlohmann::json ungated_off = c.to_json();
+  ungated_off.erase("learned_filter_taps");  // a gate without its filter
+  EXPECT_THROW(DenoiserConfig::from_json(ungated_off), Error);
 }
 
 // The Wiener blend: x0_hat = c x_t / sqrt(abar) + (1 - c) F, c = sd^2 / (sigma^2 + sd^2); F is the

@@ -90,6 +90,10 @@ TEST(TrainConfig, ASectionOverridesOnlyTheKeysItNames) {
   filtered.denoiser.learned_filter_taps = 5;
   EXPECT_EQ(resume_conflict(stored, filtered), "");
   EXPECT_NE(resume_conflict(filtered, stored).find("learned_filter_taps"), std::string::npos);
+  RunConfig gated = filtered;  // its gate has no weights: it may change
+  gated.denoiser.learned_filter_data_std = 0.22;
+  EXPECT_EQ(resume_conflict(filtered, gated), "");
+  EXPECT_EQ(resume_conflict(stored, gated), "");
   RunConfig wider_filter = filtered;  // its width shapes its weights
   wider_filter.denoiser.learned_filter_taps = 7;
   EXPECT_NE(resume_conflict(filtered, wider_filter).find("learned_filter_taps"), std::string::npos);

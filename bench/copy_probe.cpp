@@ -54,13 +54,15 @@ int main(int argc, char** argv) {
         const SegmentBatch b = train.batch(s, 64, scan).first;
         const torch::Tensor m = b.mask.unsqueeze(-1).to(torch::kFloat32), x = b.x0 * m;
         max_abs = torch::maximum(max_abs, x.abs().amax({0, 1}));
-        const torch::Tensor r = x.pow(2).sum(std::vector<int64_t>{1, 2}) / (m.sum(std::vector<int64_t>{1, 2}) * train.dim());
+        const torch::Tensor r =
+            x.pow(2).sum(std::vector<int64_t>{1, 2}) / (m.sum(std::vector<int64_t>{1, 2}) * train.dim());
         for (int64_t i = 0; i < r.size(0); ++i) row_ms.push_back(r[i].item<double>());
       }
       const torch::Tensor order = std::get<1>(max_abs.sort(0, true));
       for (int k = 0; k < 6; ++k) {
         const int64_t d = order[k].item<int64_t>();
-        const int64_t joint = d < 3 ? -1 : (d - 3) / 6;  // motion/features.h: root height, planar velocity, 6D per joint
+        const int64_t joint =
+            d < 3 ? -1 : (d - 3) / 6;  // motion/features.h: root height, planar velocity, 6D per joint
         const std::string name = joint < 0 ? "root" : data.skeleton.names.at(size_t(joint));
         std::printf("feature %lld (%s): std %.5f, max |x| %.1f\n", (long long)d, name.c_str(), data.std[size_t(d)],
                     max_abs[d].item<double>());

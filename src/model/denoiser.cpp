@@ -7,7 +7,8 @@
 // or with input_skip x0_hat = sqrt(abar_t) x_t + sqrt(1 - abar_t) W_out(encoder(...)), or the
 // Wiener blend x0_hat = F + G_w * (c (x_t / sqrt(abar_t) - F)) (G_w = 1 unless skip_smooth_frames),
 // or with learned_filter_taps x0_hat = F + g_t k_z * (x_t - sqrt(abar_t) F), k_z = W_filter z_t,
-// g_t = 1, or c_t / sqrt(abar_t) with learned_filter_data_std.
+// g_t = 1, or c_t / sqrt(abar_t) with learned_filter_data_std (+ W_time sin(t) in k_z with
+// learned_filter_time_basis).
 #include <cmath>
 
 #include "diffusion/gaussian_diffusion.h"
@@ -41,7 +42,8 @@ torch::Tensor smooth_over_frames(const torch::Tensor& r, const torch::Tensor& wi
   const int64_t batch = r.size(0), frames = r.size(1), dim = r.size(2);
   const torch::Tensor offsets = torch::arange(-radius, radius + 1, r.options());
   const torch::Tensor kernel =  // [B * D, 1, K]
-      torch::exp(-0.5 * (offsets.view({1, 1, -1}) / width.clamp_min(1e-3).unsqueeze(-1)).square()).view({batch * dim, 1, -1});
+      torch::exp(-0.5 * (offsets.view({1, 1, -1}) / width.clamp_min(1e-3).unsqueeze(-1)).square())
+          .view({batch * dim, 1, -1});
   const torch::Tensor m = real.to(r.scalar_type());  // [B, T]
   const torch::Tensor rows = (r * m.unsqueeze(-1)).transpose(1, 2).reshape({1, batch * dim, frames});
   const torch::Tensor masks = m.unsqueeze(1).expand({batch, dim, frames}).reshape({1, batch * dim, frames});
@@ -75,6 +77,13 @@ DenoiserImpl::DenoiserImpl(const DenoiserConfig& config) : config_(config) {
     torch::NoGradGuard no_grad;  // zero: the network starts as the x0 network without it
     learned_filter_->weight.zero_();
     learned_filter_->bias.zero_();
+  }
+  if (config_.learned_filter_time_basis) {
+    learned_filter_time_ = register_module(
+        "learned_filter_time",
+        nn::Linear(nn::LinearOptions(d, int64_t(config_.feature_dim) * config_.learned_filter_taps).bias(false)));
+    torch::NoGradGuard no_grad;
+    learned_filter_time_->weight.zero_();
   }
   positions_ = register_buffer("positions", sinusoidal(torch::arange(config_.num_slots(), torch::kFloat32), d));
   dropout_ = register_module("dropout", nn::Dropout(config_.dropout));
@@ -139,9 +148,13 @@ torch::Tensor DenoiserImpl::per_timestep(const torch::Tensor& table, const torch
 // centred, zero beyond the clip (the residual is zero at padding frames). The taps differ per row
 // and feature, so as a convolution this would be B x D groups of one channel; a product with the
 // frames' windows is plainer.
-torch::Tensor DenoiserImpl::filtered_correction(const torch::Tensor& residual, const torch::Tensor& condition) {
+torch::Tensor DenoiserImpl::filtered_correction(const torch::Tensor& residual, const torch::Tensor& condition,
+                                                const torch::Tensor& timesteps) {
   const int64_t batch = residual.size(0), dim = residual.size(2), taps = config_.learned_filter_taps;
-  const torch::Tensor kernel = learned_filter_->forward(condition).view({batch, dim, taps});
+  torch::Tensor kernel = learned_filter_->forward(condition);
+  if (config_.learned_filter_time_basis)
+    kernel = kernel + learned_filter_time_->forward(sinusoidal(timesteps.to(positions_.options()), config_.latent_dim));
+  kernel = kernel.view({batch, dim, taps});
   const torch::Tensor windows =  // [B, T, D, K]: frame j's window j - K/2 .. j + K/2
       torch::constant_pad_nd(residual, {0, 0, taps / 2, taps / 2}).unfold(1, taps, 1);
   return (windows * kernel.unsqueeze(1)).sum(-1);
@@ -176,7 +189,7 @@ torch::Tensor DenoiserImpl::forward(const torch::Tensor& x_t, const torch::Tenso
   const torch::Tensor x = x_t.masked_fill(real.logical_not().unsqueeze(-1), 0.0);
   const int64_t first_frame_slot = h > 0 ? h + 2 : 1;
 
-  const torch::Tensor time = time_embedding(timesteps);  // [B, d]
+  const torch::Tensor time = time_embedding(timesteps);                  // [B, d]
   const torch::Tensor condition = time + text_proj_->forward(text_emb);  // z_t
   std::vector<torch::Tensor> tokens = {condition.unsqueeze(1)};
   std::vector<torch::Tensor> ignore = {torch::zeros({batch, 1}, bool_opts)};
@@ -202,9 +215,10 @@ torch::Tensor DenoiserImpl::forward(const torch::Tensor& x_t, const torch::Tenso
   const torch::Tensor out = encoder_->forward(seq.transpose(0, 1), {}, torch::cat(ignore, 1));  // [S, B, d]
   const torch::Tensor f = output_proj_->forward(out.slice(0, out.size(0) - frames).transpose(0, 1));
   if (config_.learned_filter_taps > 0) {
-    const torch::Tensor k = per_timestep(filter_table_, timesteps, f.device()).to(f.scalar_type()).view({batch, 2, 1, 1});
+    const torch::Tensor k =
+        per_timestep(filter_table_, timesteps, f.device()).to(f.scalar_type()).view({batch, 2, 1, 1});
     const torch::Tensor residual = (x - k.select(1, 0) * f).masked_fill(real.logical_not().unsqueeze(-1), 0.0);
-    return f + k.select(1, 1) * filtered_correction(residual, condition);
+    return f + k.select(1, 1) * filtered_correction(residual, condition, timesteps);
   }
   if (!config_.any_skip()) return f;
   const torch::Tensor k = per_timestep(skip_table_, timesteps, f.device()).to(f.scalar_type());  // [B, 3, D]

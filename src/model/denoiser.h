@@ -67,6 +67,12 @@ struct DenoiserConfig {
   // where the text and the pose are decided and the ungated filter passed noise), and k_z = identity
   // is the plain blend. 0 = ungated.
   double learned_filter_data_std = 0.0;
+  // With learned_filter_taps: the taps also read the noise level's sinusoidal embedding sin(t)
+  // through their own linear map, k_z = W_filter z_t + W_time sin(t), W_time zero at the start (so
+  // it can be switched on when resuming). sin(t) is a fixed Fourier basis over t, so the taps'
+  // profile over noise levels is a linear fit there, not bound to the time MLP the transformer
+  // shapes. Off by default.
+  bool learned_filter_time_basis = false;
   static constexpr int kSkipTimesteps = 1000;
   bool any_skip() const { return input_skip || skip_data_std > 0; }
 
@@ -109,20 +115,23 @@ class DenoiserImpl : public torch::nn::Module {
   // submodules are registered in the .cpp
   torch::nn::Linear input_proj_{nullptr}, output_proj_{nullptr}, text_proj_{nullptr};
   torch::nn::Linear past_proj_{nullptr};
-  torch::nn::Linear time_film_{nullptr};       // only with config.time_film
-  torch::nn::Linear learned_filter_{nullptr};  // only with config.learned_filter_taps
+  torch::nn::Linear time_film_{nullptr};            // only with config.time_film
+  torch::nn::Linear learned_filter_{nullptr};       // only with config.learned_filter_taps
+  torch::nn::Linear learned_filter_time_{nullptr};  // only with config.learned_filter_time_basis
   torch::nn::Sequential time_mlp_{nullptr};
   torch::Tensor separator_, positions_;
-  // [kSkipTimesteps, 3, feature_dim]: per timestep and feature a, b, w with x0_hat = a x_t + b F, or F + G_w * (a x_t - (1 - b) F)
-  // when smoothing. Not a buffer (the weights file is the same either way); kept on the device of
-  // the last call so that a step reads its coefficients without a host sync.
+  // [kSkipTimesteps, 3, feature_dim]: per timestep and feature a, b, w with x0_hat = a x_t + b F, or F + G_w * (a x_t -
+  // (1 - b) F) when smoothing. Not a buffer (the weights file is the same either way); kept on the device of the last
+  // call so that a step reads its coefficients without a host sync.
   torch::Tensor skip_table_;
   torch::Tensor filter_table_;  // [kSkipTimesteps, 2]: sqrt(abar_t) and the filter's gain, kept like skip_table_
   torch::nn::Dropout dropout_{nullptr};
   torch::nn::TransformerEncoder encoder_{nullptr};
 
-  torch::Tensor per_timestep(const torch::Tensor& table, const torch::Tensor& timesteps, const torch::Device& device) const;
-  torch::Tensor filtered_correction(const torch::Tensor& residual, const torch::Tensor& condition);
+  torch::Tensor per_timestep(const torch::Tensor& table, const torch::Tensor& timesteps,
+                             const torch::Device& device) const;
+  torch::Tensor filtered_correction(const torch::Tensor& residual, const torch::Tensor& condition,
+                                    const torch::Tensor& timesteps);
   torch::Tensor time_embedding(const torch::Tensor& timesteps);
   void check_inputs(const torch::Tensor& x_t, const torch::Tensor& timesteps, const torch::Tensor& text_emb,
                     const torch::Tensor& past, const torch::Tensor& has_past, const torch::Tensor& frame_mask) const;

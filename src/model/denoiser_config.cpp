@@ -40,6 +40,7 @@ nlohmann::json DenoiserConfig::to_json() const {
   if (time_film) j["time_film"] = true;
   if (learned_filter_taps > 0) j["learned_filter_taps"] = learned_filter_taps;
   if (learned_filter_data_std > 0) j["learned_filter_data_std"] = learned_filter_data_std;
+  if (learned_filter_time_basis) j["learned_filter_time_basis"] = true;
   return j;
 }
 
@@ -82,7 +83,10 @@ DenoiserConfig DenoiserConfig::from_json(const nlohmann::json& j, const std::str
       c.learned_filter_taps = read_int(v, where, key);
     else if (key == "learned_filter_data_std")
       c.learned_filter_data_std = read_double(v, where, key);
-    else
+    else if (key == "learned_filter_time_basis") {
+      check_input(v.is_boolean(), where, "\"learned_filter_time_basis\" must be true or false, got " + v.dump());
+      c.learned_filter_time_basis = v.get<bool>();
+    } else
       fail_input(where, "unknown key \"" + key + "\"");
   }
   c.validate(where);
@@ -129,15 +133,18 @@ void DenoiserConfig::validate(const std::string& where) const {
   check_input(skip_root_data_std == 0.0 || (skip_data_std > 0 && feature_dim > 3), where,
               "skip_root_data_std is the Wiener blend's sd for the root features: it needs skip_data_std > 0");
   check_range(learned_filter_taps, 0, 31, where, "learned_filter_taps");
-  check_input(learned_filter_taps == 0 || learned_filter_taps % 2 == 1, where,
-              "learned_filter_taps must be odd (a filter centred on its frame), got " +
-                  std::to_string(learned_filter_taps));
+  check_input(
+      learned_filter_taps == 0 || learned_filter_taps % 2 == 1, where,
+      "learned_filter_taps must be odd (a filter centred on its frame), got " + std::to_string(learned_filter_taps));
   check_input(learned_filter_taps == 0 || !any_skip(), where,
               "learned_filter_taps and the input skips both mix x_t into the output: choose one");
-  check_input(std::isfinite(learned_filter_data_std) && learned_filter_data_std >= 0.0 && learned_filter_data_std <= 10.0,
-              where, "learned_filter_data_std = " + std::to_string(learned_filter_data_std) + " is outside [0, 10] (0 = off)");
+  check_input(
+      std::isfinite(learned_filter_data_std) && learned_filter_data_std >= 0.0 && learned_filter_data_std <= 10.0,
+      where, "learned_filter_data_std = " + std::to_string(learned_filter_data_std) + " is outside [0, 10] (0 = off)");
   check_input(learned_filter_data_std == 0.0 || learned_filter_taps > 0, where,
               "learned_filter_data_std gates the learned filter: it needs learned_filter_taps > 0");
+  check_input(!learned_filter_time_basis || learned_filter_taps > 0, where,
+              "learned_filter_time_basis feeds the learned filter: it needs learned_filter_taps > 0");
 }
 
 }  // namespace pcmdm

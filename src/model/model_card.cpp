@@ -35,7 +35,7 @@ json model_card(const MotionModel& model) {
                       {"ff_dim", c.ff_dim},         {"past_frames", c.past_frames}, {"feature_dim", c.feature_dim}};
   const json net = c.to_json();  // the skips, time_film and the learned filter, written only when on
   for (const char* skip : {"input_skip", "skip_data_std", "skip_smooth_frames", "skip_root_data_std", "time_film",
-                           "learned_filter_taps", "learned_filter_data_std"})
+                           "learned_filter_taps", "learned_filter_data_std", "learned_filter_time_basis"})
     if (net.contains(skip)) card["denoiser"][skip] = net[skip];
   card["parameters"] = {{"denoiser", parameter_count(*model.denoiser)},
                         {"text_encoder", model.text_module ? parameter_count(*model.text_module) : 0}};
@@ -112,6 +112,7 @@ std::string model_card_text(const json& card) {
     std::snprintf(buf, sizeof buf, " gated by sd %g", d["learned_filter_data_std"].get<double>());
     arch += buf;
   }
+  if (d.value("learned_filter_time_basis", false)) arch += " (taps also from sin(t))";
   line("architecture", arch);
   const json& n = card["parameters"];
   std::snprintf(buf, sizeof buf, "%.2f M (denoiser %.2f M, text encoder %.2f M)",

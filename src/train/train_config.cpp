@@ -36,31 +36,31 @@ SampleSource parse_samples(const std::string& name, const std::string& where) {
 
 nlohmann::json TrainOptions::to_json() const {
   nlohmann::json j = {{"steps", steps},
-          {"batch_size", batch_size},
-          {"lr", lr},
-          {"weight_decay", weight_decay},
-          {"grad_clip", grad_clip},
-          {"text_drop_prob", text_drop_prob},
-          {"history", history_name(history)},
-          {"samples", samples_name(samples)},
-          {"num_timesteps", num_timesteps},
-          {"seed", seed},
-          {"save_every", save_every},
-          {"keep_checkpoints", keep_checkpoints},
-          {"ema_decay", ema_decay},
-          {"warmup_steps", warmup_steps},
-          {"lr_schedule", lr_schedule},
-          {"lr_decay_steps", lr_decay_steps},
-          {"min_lr", min_lr},
-          {"lambda_pos", lambda_pos},
-          {"lambda_vel", lambda_vel},
-          {"lambda_fc", lambda_fc},
-          {"min_snr_gamma", min_snr_gamma},
-          {"history_swap_prob", history_swap_prob},
-          {"history_drop_prob", history_drop_prob},
-          {"balance_texts", balance_texts},
-          {"mirror", mirror},
-          {"val_every", val_every}};
+                      {"batch_size", batch_size},
+                      {"lr", lr},
+                      {"weight_decay", weight_decay},
+                      {"grad_clip", grad_clip},
+                      {"text_drop_prob", text_drop_prob},
+                      {"history", history_name(history)},
+                      {"samples", samples_name(samples)},
+                      {"num_timesteps", num_timesteps},
+                      {"seed", seed},
+                      {"save_every", save_every},
+                      {"keep_checkpoints", keep_checkpoints},
+                      {"ema_decay", ema_decay},
+                      {"warmup_steps", warmup_steps},
+                      {"lr_schedule", lr_schedule},
+                      {"lr_decay_steps", lr_decay_steps},
+                      {"min_lr", min_lr},
+                      {"lambda_pos", lambda_pos},
+                      {"lambda_vel", lambda_vel},
+                      {"lambda_fc", lambda_fc},
+                      {"min_snr_gamma", min_snr_gamma},
+                      {"history_swap_prob", history_swap_prob},
+                      {"history_drop_prob", history_drop_prob},
+                      {"balance_texts", balance_texts},
+                      {"mirror", mirror},
+                      {"val_every", val_every}};
   if (std_floor > 0) j["std_floor"] = std_floor;  // absent = the data set's std, as in older runs
   return j;
 }
@@ -260,9 +260,9 @@ std::string resume_conflict(const RunConfig& stored, const RunConfig& resumed) {
   // The schedule, the loss's weights, the text balance and the mirror images may change: none shapes
   // the checkpoint's state, and the data order is a function of (seed, step, balance, mirror), so a
   // resumed run with new values is an exact fine-tuning branch of the stored one.
-  for (const char* free_key : {"steps", "save_every", "keep_checkpoints", "val_every", "warmup_steps", "lr_schedule",
-                               "lr_decay_steps", "min_lr", "min_snr_gamma", "lambda_pos", "lambda_vel", "lambda_fc",
-                               "balance_texts", "mirror"}) {
+  for (const char* free_key :
+       {"steps", "save_every", "keep_checkpoints", "val_every", "warmup_steps", "lr_schedule", "lr_decay_steps",
+        "min_lr", "min_snr_gamma", "lambda_pos", "lambda_vel", "lambda_fc", "balance_texts", "mirror"}) {
     a.erase(free_key);
     b.erase(free_key);
   }
@@ -280,6 +280,7 @@ std::string resume_conflict(const RunConfig& stored, const RunConfig& resumed) {
   nlohmann::json net_a = stored.denoiser.to_json(), net_b = resumed.denoiser.to_json();
   if (!stored.denoiser.time_film) net_b.erase("time_film");
   if (stored.denoiser.learned_filter_taps == 0) net_b.erase("learned_filter_taps");
+  if (!stored.denoiser.learned_filter_time_basis) net_b.erase("learned_filter_time_basis");
   for (const char* skip_key :
        {"input_skip", "skip_data_std", "skip_smooth_frames", "skip_root_data_std", "learned_filter_data_std"}) {
     net_a.erase(skip_key);

@@ -273,7 +273,8 @@ TEST(Denoiser, TimeFilmStartsAsThePlainNetworkAndThenModulatesTheFrames) {
   const torch::Tensor moved = film->forward(x_t, t, text, past);
   EXPECT_GT(max_abs(moved - plain->forward(x_t, t, text, past)), 1e-3);
   // Each row's own timestep, as before: a row alone gives what it gives in the batch.
-  const torch::Tensor alone = film->forward(x_t.slice(0, 1, 2), t.slice(0, 1, 2), text.slice(0, 1, 2), past.slice(0, 1, 2));
+  const torch::Tensor alone =
+      film->forward(x_t.slice(0, 1, 2), t.slice(0, 1, 2), text.slice(0, 1, 2), past.slice(0, 1, 2));
   EXPECT_LT(max_abs(alone[0] - moved[1]), kSame);
 }
 
@@ -313,7 +314,8 @@ TEST(Denoiser, LearnedFilterStartsAsThePlainNetworkAndThenCorrectsFromXtsResidua
   for (int64_t row = 0; row < 3; ++row) {
     const double sqrt_abar = std::sqrt(s.alphas_cumprod[size_t(t[row].item<int64_t>())]);
     const torch::Tensor r = x_t[row] - sqrt_abar * f[row];  // [T, D]
-    const torch::Tensor padded = torch::cat({torch::zeros_like(r.slice(0, 0, 1)), r, torch::zeros_like(r.slice(0, 0, 1))});
+    const torch::Tensor padded =
+        torch::cat({torch::zeros_like(r.slice(0, 0, 1)), r, torch::zeros_like(r.slice(0, 0, 1))});
     const torch::Tensor expected =
         f[row] + 0.25 * padded.slice(0, 0, 9) + 0.5 * padded.slice(0, 1, 10) + 0.25 * padded.slice(0, 2, 11);
     EXPECT_LT(max_abs(out[row] - expected), kSame) << "row " << row;
@@ -324,7 +326,8 @@ TEST(Denoiser, LearnedFilterStartsAsThePlainNetworkAndThenCorrectsFromXtsResidua
   params["learned_filter.weight"].normal_(0.0, 0.3);
   const torch::Tensor moved = filtered->forward(x_t, t, text, past);
   EXPECT_GT(max_abs(moved - out), 1e-3);
-  const torch::Tensor alone = filtered->forward(x_t.slice(0, 1, 2), t.slice(0, 1, 2), text.slice(0, 1, 2), past.slice(0, 1, 2));
+  const torch::Tensor alone =
+      filtered->forward(x_t.slice(0, 1, 2), t.slice(0, 1, 2), text.slice(0, 1, 2), past.slice(0, 1, 2));
   EXPECT_LT(max_abs(alone[0] - moved[1]), kSame);
   const torch::Tensor mask =
       torch::cat({torch::ones({3, 9}), torch::zeros({3, 4})}, 1).to(torch::kBool).to(test_device());
@@ -350,6 +353,30 @@ TEST(Denoiser, LearnedFilterGatedBySdWithIdentityTapsIsTheWienerBlend) {
   const torch::Tensor x_t = randn({4, 9, kD}), text = randn({4, kText}), past = randn({4, kPast, kD});
   const torch::Tensor t = steps({0, 100, 500, 999});
   EXPECT_LT(max_abs(gated->forward(x_t, t, text, past) - blend->forward(x_t, t, text, past)), 1e-4);
+}
+
+// The time basis adds W_time sin(t) to the taps: zero at the start (the same output), then the
+// taps differ by noise level through it alone, each row with its own.
+TEST(Denoiser, LearnedFilterTimeBasisStartsAtZeroAndThenShapesTheTapsByNoiseLevel) {
+  torch::NoGradGuard no_grad;
+  Denoiser plain = make_eval_model();
+  DenoiserConfig c = small_config();
+  c.learned_filter_taps = 3;
+  Denoiser filtered = with_weights_of(plain, c);
+  c.learned_filter_time_basis = true;
+  Denoiser timed = with_weights_of(filtered, c);
+  EXPECT_EQ(timed->named_parameters(true).size(), filtered->named_parameters(true).size() + 1);  // no bias
+  const torch::Tensor x_t = randn({3, 9, kD}), text = randn({3, kText}), past = randn({3, kPast, kD});
+  const torch::Tensor t = steps({10, 500, 900});
+  EXPECT_LT(max_abs(timed->forward(x_t, t, text, past) - plain->forward(x_t, t, text, past)), kSame);
+  timed->named_parameters(true)["learned_filter_time.weight"].normal_(0.0, 0.3);
+  const torch::Tensor moved = timed->forward(x_t, t, text, past);
+  EXPECT_GT(max_abs(moved - plain->forward(x_t, t, text, past)), 1e-3);
+  const torch::Tensor alone =
+      timed->forward(x_t.slice(0, 2, 3), t.slice(0, 2, 3), text.slice(0, 2, 3), past.slice(0, 2, 3));
+  EXPECT_LT(max_abs(alone[0] - moved[2]), kSame);
+  // Only the noise level reaches the taps through it: another timestep, other taps.
+  EXPECT_GT(max_abs(timed->forward(x_t, steps({11, 500, 900}), text, past)[0] - moved[0]), 1e-4);
 }
 
 TEST(Denoiser, LearnedFilterIsCheckedAndWrittenOnlyWhenOn) {
@@ -378,6 +405,15 @@ TEST(Denoiser, LearnedFilterIsCheckedAndWrittenOnlyWhenOn) {
   nlohmann::json ungated_off = c.to_json();
   ungated_off.erase("learned_filter_taps");  // a gate without its filter
   EXPECT_THROW(DenoiserConfig::from_json(ungated_off), Error);
+  c.learned_filter_time_basis = true;
+  EXPECT_TRUE(DenoiserConfig::from_json(c.to_json()).learned_filter_time_basis);
+  nlohmann::json basis_alone = c.to_json();
+  basis_alone.erase("learned_filter_taps");
+  basis_alone.erase("learned_filter_data_std");
+  EXPECT_THROW(DenoiserConfig::from_json(basis_alone), Error);
+  nlohmann::json not_bool = c.to_json();
+  not_bool["learned_filter_time_basis"] = 1;
+  EXPECT_THROW(DenoiserConfig::from_json(not_bool), Error);
 }
 
 // The Wiener blend: x0_hat = c x_t / sqrt(abar) + (1 - c) F, c = sd^2 / (sigma^2 + sd^2); F is the
@@ -474,8 +510,8 @@ TEST(Denoiser, SkipSmoothFramesRemovesAZigzagAndKeepsASlowPattern) {
     return (d.cpu().to(torch::kFloat64) * e.to(torch::kFloat64)).sum().item<double>() /
            e.to(torch::kFloat64).square().sum().item<double>();
   };
-  const torch::Tensor zigzag = 1.0 - 2.0 * torch::remainder(n, 2.0);          // period 2
-  const torch::Tensor slow = torch::sin(n * (2.0 * M_PI / 40.0));             // period 40
+  const torch::Tensor zigzag = 1.0 - 2.0 * torch::remainder(n, 2.0);  // period 2
+  const torch::Tensor slow = torch::sin(n * (2.0 * M_PI / 40.0));     // period 40
   EXPECT_GT(gain(blend, zigzag), 0.7);
   EXPECT_LT(gain(smooth, zigzag), 0.05 + std::abs(gain(plain, zigzag)));
   EXPECT_GT(gain(smooth, slow), 0.8 * gain(blend, slow));

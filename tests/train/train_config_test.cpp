@@ -59,7 +59,7 @@ TEST(TrainConfig, ASectionOverridesOnlyTheKeysItNames) {
   EXPECT_EQ(c.train.min_lr, 4e-5);
   EXPECT_EQ(c.denoiser.latent_dim, 96);
   EXPECT_EQ(resume_conflict(stored, c), "");  // a schedule change is allowed on resume
-  RunConfig reweighted = stored;  // so is a change of the loss's weights (a fine-tuning branch)
+  RunConfig reweighted = stored;              // so is a change of the loss's weights (a fine-tuning branch)
   reweighted.train.min_snr_gamma = 5;
   reweighted.train.lambda_fc = 600;
   reweighted.train.balance_texts = 0.5;
@@ -73,8 +73,8 @@ TEST(TrainConfig, ASectionOverridesOnlyTheKeysItNames) {
   RunConfig blended = stored;  // likewise the Wiener blend
   blended.denoiser.skip_data_std = 0.22;
   EXPECT_EQ(resume_conflict(stored, blended), "");
-  EXPECT_DOUBLE_EQ(apply_config_file(stored, {{"denoiser", {{"skip_data_std", 0.22}}}}, "c.json").denoiser.skip_data_std,
-                   0.22);
+  EXPECT_DOUBLE_EQ(
+      apply_config_file(stored, {{"denoiser", {{"skip_data_std", 0.22}}}}, "c.json").denoiser.skip_data_std, 0.22);
   blended.denoiser.skip_smooth_frames = 3;  // and its smoothing
   EXPECT_EQ(resume_conflict(stored, blended), "");
   RunConfig film = stored;  // and switching time_film on (its new weights start at zero)
@@ -94,6 +94,10 @@ TEST(TrainConfig, ASectionOverridesOnlyTheKeysItNames) {
   gated.denoiser.learned_filter_data_std = 0.22;
   EXPECT_EQ(resume_conflict(filtered, gated), "");
   EXPECT_EQ(resume_conflict(stored, gated), "");
+  RunConfig timed = filtered;  // its time basis may be switched on, not off
+  timed.denoiser.learned_filter_time_basis = true;
+  EXPECT_EQ(resume_conflict(filtered, timed), "");
+  EXPECT_NE(resume_conflict(timed, filtered).find("learned_filter_time_basis"), std::string::npos);
   RunConfig wider_filter = filtered;  // its width shapes its weights
   wider_filter.denoiser.learned_filter_taps = 7;
   EXPECT_NE(resume_conflict(filtered, wider_filter).find("learned_filter_taps"), std::string::npos);
@@ -131,8 +135,9 @@ TEST(TrainConfig, BadConfigsAreNamedClearly) {
               apply_config_file(RunConfig{}, {{"train", {{"history", "past"}}}}, "c.json");
             }).find("unknown history source 'past'"),
             std::string::npos);
-  const std::string not_a_bool =
-      error_of([] { apply_config_file(RunConfig{}, {{"train", {{"mirror", 1}}}}, "c.json"); });
+  const std::string not_a_bool = error_of([] {
+    apply_config_file(RunConfig{}, {{"train", {{"mirror", 1}}}}, "c.json");
+  });
   EXPECT_NE(not_a_bool.find("\"mirror\" must be true or false, got 1"), std::string::npos) << not_a_bool;
   EXPECT_NE(error_of([] { read_json_file("/nonexistent/cfg.json"); }).find("/nonexistent/cfg.json"), std::string::npos);
 }

@@ -241,7 +241,11 @@ TEST(Trainer, BranchAddsSwitchedOnAtResumeStartFromTheTrainedNetwork) {
   const Dataset data = synthetic_dataset(2, 2);
   const std::vector<std::pair<std::string, std::function<void(DenoiserConfig&)>>> branches = {
       {"time_film", [](DenoiserConfig& c) { c.time_film = true; }},
-      {"learned_filter", [](DenoiserConfig& c) { c.learned_filter_taps = 3; }}};
+      {"learned_filter", [](DenoiserConfig& c) { c.learned_filter_taps = 3; }},
+      {"learned_filter_time", [](DenoiserConfig& c) {
+         c.learned_filter_taps = 3;
+         c.learned_filter_time_basis = true;
+       }}};
   for (const auto& [module, switch_on] : branches) {
     SCOPED_TRACE(module);
     const std::string dir = fresh_dir(module);

@@ -52,6 +52,10 @@ torch::Tensor smooth_over_frames(const torch::Tensor& r, const torch::Tensor& wi
   return (sum / mass.clamp_min(1e-6)).view({batch, dim, frames}).transpose(1, 2);
 }
 
+// c = sd^2 / (sigma^2 + sd^2): the posterior weight of y = x_0 + sigma eps against a prior of spread
+// sd (the Wiener blend's, and the learned filter's gate).
+double wiener_gain(double sigma2, double sd) { return sd * sd / (sigma2 + sd * sd); }
+
 }  // namespace
 
 DenoiserImpl::DenoiserImpl(const DenoiserConfig& config) : config_(config) {
@@ -95,14 +99,16 @@ DenoiserImpl::DenoiserImpl(const DenoiserConfig& config) : config_(config) {
   encoder_ =
       register_module("encoder", nn::TransformerEncoder(nn::TransformerEncoderOptions(layer, config_.num_layers)));
   output_proj_ = register_module("output_proj", nn::Linear(d, config_.feature_dim));
-  const Schedule schedule = make_schedule(cosine_betas(DenoiserConfig::kSkipTimesteps));
+  const Schedule schedule = config_.any_skip() || config_.learned_filter_taps > 0
+                                ? make_schedule(cosine_betas(DenoiserConfig::kSkipTimesteps))
+                                : Schedule{};
   if (config_.learned_filter_taps > 0) {
     std::vector<float> table;  // [timestep][sqrt(abar_t), gain]
     const double sd = config_.learned_filter_data_std;
     for (const double abar : schedule.alphas_cumprod) {
       const double sigma2 = (1.0 - abar) / abar;
       table.push_back(float(std::sqrt(abar)));
-      table.push_back(sd > 0 ? float(sd * sd / (sigma2 + sd * sd) / std::sqrt(abar)) : 1.0f);
+      table.push_back(sd > 0 ? float(wiener_gain(sigma2, sd) / std::sqrt(abar)) : 1.0f);
     }
     filter_table_ = torch::tensor(table).view({DenoiserConfig::kSkipTimesteps, 2});
   }
@@ -118,7 +124,7 @@ DenoiserImpl::DenoiserImpl(const DenoiserConfig& config) : config_(config) {
         }
         // The Wiener blend: c on x_t / sqrt(abar_t), 1 - c on F, with the feature's own sd.
         const double sd = d < 3 && config_.skip_root_data_std > 0 ? config_.skip_root_data_std : config_.skip_data_std;
-        const double c = sd * sd / (sigma2 + sd * sd);
+        const double c = wiener_gain(sigma2, sd);
         a.push_back(float(c / std::sqrt(abar))), b.push_back(float(1.0 - c));
         w.push_back(float(config_.skip_smooth_frames * std::sqrt(sigma2 / (sigma2 + sd * sd))));
       }
@@ -128,7 +134,8 @@ DenoiserImpl::DenoiserImpl(const DenoiserConfig& config) : config_(config) {
   }
 }
 
-// Each row's entry of a per-timestep table (the skip's (a, b, w) per feature [B, 3, D], or sqrt(abar_t) [B]).
+// Each row's entry of a per-timestep table (the skip's (a, b, w) per feature [B, 3, D], or the
+// learned filter's sqrt(abar_t) and gain [B, 2]).
 // Timesteps are checked where they already are on the host; on an accelerator they are clamped
 // instead, as reading them back would stall every step.
 torch::Tensor DenoiserImpl::per_timestep(const torch::Tensor& table, const torch::Tensor& timesteps,

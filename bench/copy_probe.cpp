@@ -9,7 +9,8 @@
 //
 //   pcmdm_copy_probe --data FILE.pcd [--t 10] [--steps 600] [--latent 128] [--layers 4] [--ff 512]
 //                    [--dropout 0.1] [--lr 4e-4] [--batch 32] [--seed 1] [--std-floor 0]
-//                    [--filter 0] (learned_filter_taps)
+//                    [--filter 0] (learned_filter_taps) [--correction 0] (correction_net_width)
+//                    [--correction-sd 0.22] [--correction-frames 5]
 #include <torch/torch.h>
 
 #include <algorithm>
@@ -88,6 +89,9 @@ int main(int argc, char** argv) {
     c.past_frames = 0;
     c.text_dim = 8;
     c.learned_filter_taps = probe_number(argc, argv, "--filter", 0);
+    c.correction_net_width = probe_number(argc, argv, "--correction", 0);
+    c.correction_net_data_std = probe_number(argc, argv, "--correction-sd", 0.22);
+    c.correction_net_frames = probe_number(argc, argv, "--correction-frames", 5);
     c.validate("pcmdm_copy_probe");
     torch::manual_seed(seed);
     Denoiser net(c);

@@ -8,7 +8,8 @@
 // Wiener blend x0_hat = F + G_w * (c (x_t / sqrt(abar_t) - F)) (G_w = 1 unless skip_smooth_frames),
 // or with learned_filter_taps x0_hat = F + g_t k_z * (x_t - sqrt(abar_t) F), k_z = W_filter z_t,
 // g_t = 1, or c_t / sqrt(abar_t) with learned_filter_data_std (+ W_time sin(t) in k_z with
-// learned_filter_time_basis).
+// learned_filter_time_basis), or with correction_net_width
+// x0_hat = F + sd sqrt(c_t) N(c_in (x_t - sqrt(abar_t) F), F, z_t) (model/correction_net.h).
 #include <cmath>
 
 #include "diffusion/gaussian_diffusion.h"
@@ -89,6 +90,9 @@ DenoiserImpl::DenoiserImpl(const DenoiserConfig& config) : config_(config) {
     torch::NoGradGuard no_grad;
     learned_filter_time_->weight.zero_();
   }
+  if (config_.correction_net_width > 0)
+    correction_net_ = register_module("correction_net", CorrectionNet(config_.feature_dim, config_.correction_net_width,
+                                                                      config_.correction_net_frames, d));
   positions_ = register_buffer("positions", sinusoidal(torch::arange(config_.num_slots(), torch::kFloat32), d));
   dropout_ = register_module("dropout", nn::Dropout(config_.dropout));
   // Post-LN (MDM's and the authors' layer; LibTorch's C++ layer has no norm_first option).
@@ -99,7 +103,7 @@ DenoiserImpl::DenoiserImpl(const DenoiserConfig& config) : config_(config) {
   encoder_ =
       register_module("encoder", nn::TransformerEncoder(nn::TransformerEncoderOptions(layer, config_.num_layers)));
   output_proj_ = register_module("output_proj", nn::Linear(d, config_.feature_dim));
-  const Schedule schedule = config_.any_skip() || config_.learned_filter_taps > 0
+  const Schedule schedule = config_.any_skip() || config_.learned_filter_taps > 0 || config_.correction_net_width > 0
                                 ? make_schedule(cosine_betas(DenoiserConfig::kSkipTimesteps))
                                 : Schedule{};
   if (config_.learned_filter_taps > 0) {
@@ -111,6 +115,16 @@ DenoiserImpl::DenoiserImpl(const DenoiserConfig& config) : config_(config) {
       table.push_back(sd > 0 ? float(wiener_gain(sigma2, sd) / std::sqrt(abar)) : 1.0f);
     }
     filter_table_ = torch::tensor(table).view({DenoiserConfig::kSkipTimesteps, 2});
+  }
+  if (config_.correction_net_width > 0) {
+    std::vector<float> table;  // [timestep][sqrt(abar_t), c_in, c_out]
+    const double sd = config_.correction_net_data_std;
+    for (const double abar : schedule.alphas_cumprod) {
+      table.push_back(float(std::sqrt(abar)));
+      table.push_back(float(1.0 / std::sqrt(abar * sd * sd + 1.0 - abar)));
+      table.push_back(float(sd * std::sqrt(wiener_gain((1.0 - abar) / abar, sd))));
+    }
+    correction_table_ = torch::tensor(table).view({DenoiserConfig::kSkipTimesteps, 3});
   }
   if (config_.any_skip()) {
     std::vector<float> table;  // [timestep][a, b, w][feature]
@@ -134,8 +148,8 @@ DenoiserImpl::DenoiserImpl(const DenoiserConfig& config) : config_(config) {
   }
 }
 
-// Each row's entry of a per-timestep table (the skip's (a, b, w) per feature [B, 3, D], or the
-// learned filter's sqrt(abar_t) and gain [B, 2]).
+// Each row's entry of a per-timestep table (the skip's (a, b, w) per feature [B, 3, D], the
+// learned filter's sqrt(abar_t) and gain [B, 2], or the correction net's [B, 3]).
 // Timesteps are checked where they already are on the host; on an accelerator they are clamped
 // instead, as reading them back would stall every step.
 torch::Tensor DenoiserImpl::per_timestep(const torch::Tensor& table, const torch::Tensor& timesteps,
@@ -171,12 +185,14 @@ void DenoiserImpl::to(torch::Device device, torch::Dtype dtype, bool non_blockin
   torch::nn::Module::to(device, dtype, non_blocking);
   if (skip_table_.defined()) skip_table_ = skip_table_.to(device);
   if (filter_table_.defined()) filter_table_ = filter_table_.to(device);
+  if (correction_table_.defined()) correction_table_ = correction_table_.to(device);
 }
 
 void DenoiserImpl::to(torch::Device device, bool non_blocking) {
   torch::nn::Module::to(device, non_blocking);
   if (skip_table_.defined()) skip_table_ = skip_table_.to(device);
   if (filter_table_.defined()) filter_table_ = filter_table_.to(device);
+  if (correction_table_.defined()) correction_table_ = correction_table_.to(device);
 }
 
 // embed(t): MDM's TimestepEmbedder (sinusoid -> Linear, SiLU, Linear).
@@ -226,6 +242,12 @@ torch::Tensor DenoiserImpl::forward(const torch::Tensor& x_t, const torch::Tenso
         per_timestep(filter_table_, timesteps, f.device()).to(f.scalar_type()).view({batch, 2, 1, 1});
     const torch::Tensor residual = (x - k.select(1, 0) * f).masked_fill(real.logical_not().unsqueeze(-1), 0.0);
     return f + k.select(1, 1) * filtered_correction(residual, condition, timesteps);
+  }
+  if (config_.correction_net_width > 0) {  // F + sd sqrt(c_t) N(c_in r, F, z_t)
+    const torch::Tensor k =
+        per_timestep(correction_table_, timesteps, f.device()).to(f.scalar_type()).view({batch, 3, 1, 1});
+    const torch::Tensor residual = (x - k.select(1, 0) * f).masked_fill(real.logical_not().unsqueeze(-1), 0.0);
+    return f + k.select(1, 2) * correction_net_->forward(k.select(1, 1) * residual, f, condition, real);
   }
   if (!config_.any_skip()) return f;
   const torch::Tensor k = per_timestep(skip_table_, timesteps, f.device()).to(f.scalar_type());  // [B, 3, D]

@@ -9,6 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "model/correction_net.h"
+
 #include <string>
 
 namespace pcmdm {
@@ -73,6 +75,17 @@ struct DenoiserConfig {
   // profile over noise levels is a linear fit there, not bound to the time MLP the transformer
   // shapes. Off by default.
   bool learned_filter_time_basis = false;
+  // > 0: a small convolutional net corrects the network from x_t's residual instead of a per-feature
+  // filter (model/correction_net.h), x0_hat = F + sd sqrt(c_t) N(c_in (x_t - sqrt(abar_t) F), F, z_t)
+  // with c_t the Wiener gain of correction_net_data_std = sd and c_in = 1 / sqrt(abar_t sd^2 +
+  // 1 - abar_t), so that the net reads a residual of unit spread at every noise level and its
+  // output is the size of the correction that level allows (EDM's preconditioning around F). Its
+  // convolutions mix all features, so it can tell motion (a few coordinated directions) from noise
+  // (independent in every feature), which a per-feature filter cannot. The width is its hidden
+  // channels; zero output weights at the start. 0 = off. Not with the skips or the learned filter.
+  int correction_net_width = 0;
+  int correction_net_frames = 5;          // each convolution's kernel over frames (odd)
+  double correction_net_data_std = 0.22;  // sd above: x_0's assumed spread around F
   static constexpr int kSkipTimesteps = 1000;
   bool any_skip() const { return input_skip || skip_data_std > 0; }
 
@@ -118,13 +131,15 @@ class DenoiserImpl : public torch::nn::Module {
   torch::nn::Linear time_film_{nullptr};            // only with config.time_film
   torch::nn::Linear learned_filter_{nullptr};       // only with config.learned_filter_taps
   torch::nn::Linear learned_filter_time_{nullptr};  // only with config.learned_filter_time_basis
+  CorrectionNet correction_net_{nullptr};           // only with config.correction_net_width
   torch::nn::Sequential time_mlp_{nullptr};
   torch::Tensor separator_, positions_;
   // [kSkipTimesteps, 3, feature_dim]: per timestep and feature a, b, w with x0_hat = a x_t + b F, or F + G_w * (a x_t -
   // (1 - b) F) when smoothing. Not a buffer (the weights file is the same either way); kept on the device of the last
   // call so that a step reads its coefficients without a host sync.
   torch::Tensor skip_table_;
-  torch::Tensor filter_table_;  // [kSkipTimesteps, 2]: sqrt(abar_t) and the filter's gain, kept like skip_table_
+  torch::Tensor filter_table_;      // [kSkipTimesteps, 2]: sqrt(abar_t) and the filter's gain, kept like skip_table_
+  torch::Tensor correction_table_;  // [kSkipTimesteps, 3]: sqrt(abar_t), c_in, sd sqrt(c_t), kept like skip_table_
   torch::nn::Dropout dropout_{nullptr};
   torch::nn::TransformerEncoder encoder_{nullptr};
 

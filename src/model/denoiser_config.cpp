@@ -41,6 +41,11 @@ nlohmann::json DenoiserConfig::to_json() const {
   if (learned_filter_taps > 0) j["learned_filter_taps"] = learned_filter_taps;
   if (learned_filter_data_std > 0) j["learned_filter_data_std"] = learned_filter_data_std;
   if (learned_filter_time_basis) j["learned_filter_time_basis"] = true;
+  if (correction_net_width > 0) {
+    j["correction_net_width"] = correction_net_width;
+    j["correction_net_frames"] = correction_net_frames;
+    j["correction_net_data_std"] = correction_net_data_std;
+  }
   return j;
 }
 
@@ -83,12 +88,21 @@ DenoiserConfig DenoiserConfig::from_json(const nlohmann::json& j, const std::str
       c.learned_filter_taps = read_int(v, where, key);
     else if (key == "learned_filter_data_std")
       c.learned_filter_data_std = read_double(v, where, key);
+    else if (key == "correction_net_width")
+      c.correction_net_width = read_int(v, where, key);
+    else if (key == "correction_net_frames")
+      c.correction_net_frames = read_int(v, where, key);
+    else if (key == "correction_net_data_std")
+      c.correction_net_data_std = read_double(v, where, key);
     else if (key == "learned_filter_time_basis") {
       check_input(v.is_boolean(), where, "\"learned_filter_time_basis\" must be true or false, got " + v.dump());
       c.learned_filter_time_basis = v.get<bool>();
     } else
       fail_input(where, "unknown key \"" + key + "\"");
   }
+  for (const char* key : {"correction_net_frames", "correction_net_data_std"})
+    check_input(!j.contains(key) || c.correction_net_width > 0, where,
+                std::string(key) + " shapes the correction net: it needs correction_net_width > 0");
   c.validate(where);
   return c;
 }
@@ -145,6 +159,17 @@ void DenoiserConfig::validate(const std::string& where) const {
               "learned_filter_data_std gates the learned filter: it needs learned_filter_taps > 0");
   check_input(!learned_filter_time_basis || learned_filter_taps > 0, where,
               "learned_filter_time_basis feeds the learned filter: it needs learned_filter_taps > 0");
+  check_range(correction_net_width, 0, 1024, where, "correction_net_width");
+  check_range(correction_net_frames, 1, 15, where, "correction_net_frames");
+  check_input(correction_net_frames % 2 == 1, where,
+              "correction_net_frames must be odd (a kernel centred on its frame), got " +
+                  std::to_string(correction_net_frames));
+  check_input(
+      std::isfinite(correction_net_data_std) && correction_net_data_std > 0.0 && correction_net_data_std <= 10.0, where,
+      "correction_net_data_std = " + std::to_string(correction_net_data_std) + " is outside (0, 10]");
+  check_input(correction_net_width == 0 || (!any_skip() && learned_filter_taps == 0), where,
+              "correction_net_width, the learned filter and the input skips all correct the output from x_t: "
+              "choose one");
 }
 
 }  // namespace pcmdm

@@ -35,7 +35,8 @@ json model_card(const MotionModel& model) {
                       {"ff_dim", c.ff_dim},         {"past_frames", c.past_frames}, {"feature_dim", c.feature_dim}};
   const json net = c.to_json();  // the skips, time_film and the learned filter, written only when on
   for (const char* skip : {"input_skip", "skip_data_std", "skip_smooth_frames", "skip_root_data_std", "time_film",
-                           "learned_filter_taps", "learned_filter_data_std", "learned_filter_time_basis"})
+                           "learned_filter_taps", "learned_filter_data_std", "learned_filter_time_basis",
+                           "correction_net_width", "correction_net_frames", "correction_net_data_std"})
     if (net.contains(skip)) card["denoiser"][skip] = net[skip];
   card["parameters"] = {{"denoiser", parameter_count(*model.denoiser)},
                         {"text_encoder", model.text_module ? parameter_count(*model.text_module) : 0}};
@@ -113,6 +114,12 @@ std::string model_card_text(const json& card) {
     arch += buf;
   }
   if (d.value("learned_filter_time_basis", false)) arch += " (taps also from sin(t))";
+  if (d.value("correction_net_width", 0) > 0) {
+    std::snprintf(buf, sizeof buf, ", correction net of %d channels over %d frames on x_t (sd %g)",
+                  d["correction_net_width"].get<int>(), d["correction_net_frames"].get<int>(),
+                  d["correction_net_data_std"].get<double>());
+    arch += buf;
+  }
   line("architecture", arch);
   const json& n = card["parameters"];
   std::snprintf(buf, sizeof buf, "%.2f M (denoiser %.2f M, text encoder %.2f M)",

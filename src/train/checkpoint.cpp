@@ -108,8 +108,10 @@ RunConfig checkpoint_config(const SafeTensorsFile& checkpoint, const std::string
 
 namespace {
 // What a fine-tuning branch may switch on in a trained network: new weights that start at zero,
-// so the network computes what it did (DenoiserConfig::time_film, learned_filter_taps).
-const std::vector<std::string> kBranchAdds = {"time_film.", "learned_filter.", "learned_filter_time."};
+// so the network computes what it did (DenoiserConfig::time_film, learned_filter_taps,
+// correction_net_width).
+const std::vector<std::string> kBranchAdds = {"time_film.", "learned_filter.", "learned_filter_time.",
+                                              "correction_net."};
 }  // namespace
 
 void restore_checkpoint(const SafeTensorsFile& checkpoint, const std::string& where, torch::nn::Module& denoiser,

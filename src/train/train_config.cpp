@@ -274,13 +274,16 @@ std::string resume_conflict(const RunConfig& stored, const RunConfig& resumed) {
   const nlohmann::json data_a = {{"fingerprint", stored.data.value("fingerprint", "")}},
                        data_b = {{"fingerprint", resumed.data.value("fingerprint", "")}};
   // An input skip changes what the same weights compute, not their shapes: switching it on is a
-  // fine-tuning branch too. So is switching time_film or the learned filter on (their weights
+  // fine-tuning branch too. So is switching time_film, the learned filter or the correction net on (their weights
   // start at zero); switching them off would drop trained weights, which the checkpoint's loader
   // refuses.
   nlohmann::json net_a = stored.denoiser.to_json(), net_b = resumed.denoiser.to_json();
   if (!stored.denoiser.time_film) net_b.erase("time_film");
   if (stored.denoiser.learned_filter_taps == 0) net_b.erase("learned_filter_taps");
   if (!stored.denoiser.learned_filter_time_basis) net_b.erase("learned_filter_time_basis");
+  if (stored.denoiser.correction_net_width == 0)
+    for (const char* key : {"correction_net_width", "correction_net_frames", "correction_net_data_std"})
+      net_b.erase(key);
   for (const char* skip_key :
        {"input_skip", "skip_data_std", "skip_smooth_frames", "skip_root_data_std", "learned_filter_data_std"}) {
     net_a.erase(skip_key);

@@ -416,6 +416,115 @@ TEST(Denoiser, LearnedFilterIsCheckedAndWrittenOnlyWhenOn) {
   EXPECT_THROW(DenoiserConfig::from_json(not_bool), Error);
 }
 
+// The correction net starts as the plain network (its linear path and output are zero); then
+// x0_hat = F + sd sqrt(c_t) N(c_in r, F, z_t) with r = x_t - sqrt(abar_t) F, its linear path mixing
+// features over neighbouring frames, each row on its own and nothing from padding frames.
+TEST(Denoiser, CorrectionNetStartsAsThePlainNetworkAndThenCorrectsFromXtsResidual) {
+  torch::NoGradGuard no_grad;
+  Denoiser plain = make_eval_model();
+  DenoiserConfig c = small_config();
+  c.correction_net_width = 8;
+  c.correction_net_frames = 3;
+  c.correction_net_data_std = 0.3;
+  Denoiser corrected = with_weights_of(plain, c);
+  EXPECT_EQ(plain->named_buffers(true).size(), corrected->named_buffers(true).size());  // no new buffer
+  const torch::Tensor x_t = randn({3, 9, kD}), text = randn({3, kText}), past = randn({3, kPast, kD});
+  const torch::Tensor t = steps({0, 500, 999});
+  const torch::Tensor f = plain->forward(x_t, t, text, past);
+  EXPECT_LT(max_abs(corrected->forward(x_t, t, text, past) - f), kSame);
+
+  // The linear path alone: feature 0 of the frame before plus twice feature 1 of the frame after,
+  // into feature 2; the F half of its input unused.
+  auto params = corrected->named_parameters(true);
+  torch::Tensor w = params["correction_net.linear.weight"];  // [D, 2D, 3]
+  w[2][0][0] = 1.0;
+  w[2][1][2] = 2.0;
+  const torch::Tensor out = corrected->forward(x_t, t, text, past);
+  const Schedule s = make_schedule(cosine_betas(1000));
+  for (int64_t row = 0; row < 3; ++row) {
+    const double abar = s.alphas_cumprod[size_t(t[row].item<int64_t>())], sd = 0.3;
+    const double c_t = abar * sd * sd / (abar * sd * sd + 1.0 - abar);
+    const double c_in = 1.0 / std::sqrt(abar * sd * sd + 1.0 - abar), c_out = sd * std::sqrt(c_t);
+    const torch::Tensor u = c_in * (x_t[row] - std::sqrt(abar) * f[row]);  // [T, D]
+    torch::Tensor expected = f[row].clone();
+    expected.slice(0, 1, 9).select(1, 2) += c_out * u.slice(0, 0, 8).select(1, 0);
+    expected.slice(0, 0, 8).select(1, 2) += c_out * 2.0 * u.slice(0, 1, 9).select(1, 1);
+    EXPECT_LT(max_abs(out[row] - expected), 1e-4) << "row " << row;
+  }
+
+  // Every weight moved: a row alone gives what it gives in the batch, and padding frames (even
+  // NaN) do not reach the real frames through the net.
+  for (auto& p : corrected->named_parameters(true))
+    if (p.key().rfind("correction_net.", 0) == 0) p.value().normal_(0.0, 0.3);
+  const torch::Tensor moved = corrected->forward(x_t, t, text, past);
+  EXPECT_GT(max_abs(moved - out), 1e-3);
+  const torch::Tensor alone =
+      corrected->forward(x_t.slice(0, 1, 2), t.slice(0, 1, 2), text.slice(0, 1, 2), past.slice(0, 1, 2));
+  EXPECT_LT(max_abs(alone[0] - moved[1]), 1e-4);
+  const torch::Tensor mask =
+      torch::cat({torch::ones({3, 9}), torch::zeros({3, 4})}, 1).to(torch::kBool).to(test_device());
+  const torch::Tensor garbage =
+      torch::cat({x_t, torch::full({3, 4, kD}, std::numeric_limits<float>::quiet_NaN()).to(test_device())}, 1);
+  EXPECT_LT(max_abs(corrected->forward(garbage, t, text, past, {}, mask).slice(1, 0, 9) - moved), 1e-4);
+  // The text reaches the hidden channels: another text, another correction of the same F.
+  const torch::Tensor other_text = randn({3, kText});
+  EXPECT_GT(
+      max_abs((corrected->forward(x_t, t, other_text, past) - plain->forward(x_t, t, other_text, past)) - (moved - f)),
+      1e-4);
+}
+
+// Its preconditioning: N = u (the linear path's centre tap the identity on the scaled residual) is
+// the plain Wiener blend (skip_data_std = sd) of the same weights.
+TEST(Denoiser, CorrectionNetPassingItsScaledResidualIsTheWienerBlend) {
+  torch::NoGradGuard no_grad;
+  Denoiser plain = make_eval_model();
+  DenoiserConfig c = small_config();
+  c.correction_net_width = 8;
+  c.correction_net_data_std = 0.22;
+  Denoiser corrected = with_weights_of(plain, c);
+  torch::Tensor w = corrected->named_parameters(true)["correction_net.linear.weight"];  // [D, 2D, 5]
+  for (int64_t d = 0; d < kD; ++d) w[d][d][2] = 1.0;
+  DenoiserConfig b = small_config();
+  b.skip_data_std = 0.22;
+  Denoiser blend = with_weights_of(plain, b);
+  const torch::Tensor x_t = randn({4, 9, kD}), text = randn({4, kText}), past = randn({4, kPast, kD});
+  const torch::Tensor t = steps({0, 100, 500, 999});
+  EXPECT_LT(max_abs(corrected->forward(x_t, t, text, past) - blend->forward(x_t, t, text, past)), 1e-4);
+}
+
+TEST(Denoiser, CorrectionNetIsCheckedAndWrittenOnlyWhenOn) {
+  DenoiserConfig c = small_config();
+  EXPECT_FALSE(c.to_json().contains("correction_net_width"));
+  EXPECT_FALSE(c.to_json().contains("correction_net_frames"));
+  c.correction_net_width = 16;
+  c.correction_net_frames = 7;
+  c.correction_net_data_std = 0.5;
+  const DenoiserConfig back = DenoiserConfig::from_json(c.to_json());
+  EXPECT_EQ(back.correction_net_width, 16);
+  EXPECT_EQ(back.correction_net_frames, 7);
+  EXPECT_DOUBLE_EQ(back.correction_net_data_std, 0.5);
+  const std::vector<std::pair<std::string, nlohmann::json>> bad_values = {
+      {"correction_net_width", -1},   {"correction_net_width", 2000},  {"correction_net_width", "16"},
+      {"correction_net_frames", 4},   {"correction_net_frames", 17},   {"correction_net_frames", 0},
+      {"correction_net_data_std", 0}, {"correction_net_data_std", 11}, {"correction_net_data_std", "0.2"}};
+  for (const auto& [key, v] : bad_values) {
+    nlohmann::json bad = c.to_json();
+    bad[key] = v;
+    EXPECT_THROW(DenoiserConfig::from_json(bad), Error) << key << " = " << v.dump();
+  }
+  for (const char* key : {"correction_net_frames", "correction_net_data_std"}) {
+    nlohmann::json alone = small_config().to_json();  // shaping a net that is off
+    alone[key] = c.to_json()[key];
+    EXPECT_THROW(DenoiserConfig::from_json(alone), Error) << key;
+  }
+  for (const auto& [key, v] : std::vector<std::pair<std::string, nlohmann::json>>{
+           {"learned_filter_taps", 5}, {"input_skip", true}, {"skip_data_std", 0.2}}) {
+    nlohmann::json two = c.to_json();  // both correct the output from x_t
+    two[key] = v;
+    EXPECT_THROW(DenoiserConfig::from_json(two), Error) << key;
+  }
+}
+
 // The Wiener blend: x0_hat = c x_t / sqrt(abar) + (1 - c) F, c = sd^2 / (sigma^2 + sd^2); F is the
 // same weights' plain output, so at high noise the blend is the x0 network and at low noise x_t.
 TEST(Denoiser, SkipDataStdBlendsXtByTheNoiseToDataRatio) {

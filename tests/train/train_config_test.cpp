@@ -101,6 +101,16 @@ TEST(TrainConfig, ASectionOverridesOnlyTheKeysItNames) {
   RunConfig wider_filter = filtered;  // its width shapes its weights
   wider_filter.denoiser.learned_filter_taps = 7;
   EXPECT_NE(resume_conflict(filtered, wider_filter).find("learned_filter_taps"), std::string::npos);
+  RunConfig corrected = stored;  // and the correction net (its output starts at zero), not off again
+  corrected.denoiser.correction_net_width = 64;
+  EXPECT_EQ(resume_conflict(stored, corrected), "");
+  EXPECT_NE(resume_conflict(corrected, stored).find("correction_net_"), std::string::npos);
+  RunConfig narrower = corrected;  // its width and kernel shape its weights
+  narrower.denoiser.correction_net_width = 32;
+  EXPECT_NE(resume_conflict(corrected, narrower).find("correction_net_width"), std::string::npos);
+  narrower = corrected;
+  narrower.denoiser.correction_net_frames = 3;
+  EXPECT_NE(resume_conflict(corrected, narrower).find("correction_net_frames"), std::string::npos);
   RunConfig floored = stored;  // nor a change of the normalisation's floor (the weights are tied to it)
   floored.train.std_floor = 0.01;
   EXPECT_NE(resume_conflict(stored, floored), "");

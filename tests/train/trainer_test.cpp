@@ -234,7 +234,7 @@ TEST(Trainer, ResumingWithDifferentSettingsIsRefused) {
   fs::remove_all(dir);
 }
 
-// A branch that switches time_film or the learned filter on starts from the trained network (the
+// A branch that switches time_film, the learned filter or the correction net on starts from the trained network (the
 // new weights at zero, the rest as stored) and trains them; switching it off again would drop them
 // and is refused.
 TEST(Trainer, BranchAddsSwitchedOnAtResumeStartFromTheTrainedNetwork) {
@@ -242,10 +242,12 @@ TEST(Trainer, BranchAddsSwitchedOnAtResumeStartFromTheTrainedNetwork) {
   const std::vector<std::pair<std::string, std::function<void(DenoiserConfig&)>>> branches = {
       {"time_film", [](DenoiserConfig& c) { c.time_film = true; }},
       {"learned_filter", [](DenoiserConfig& c) { c.learned_filter_taps = 3; }},
-      {"learned_filter_time", [](DenoiserConfig& c) {
+      {"learned_filter_time",
+       [](DenoiserConfig& c) {
          c.learned_filter_taps = 3;
          c.learned_filter_time_basis = true;
-       }}};
+       }},
+      {"correction_net.conv_out", [](DenoiserConfig& c) { c.correction_net_width = 8; }}};
   for (const auto& [module, switch_on] : branches) {
     SCOPED_TRACE(module);
     const std::string dir = fresh_dir(module);

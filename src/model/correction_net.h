@@ -3,10 +3,9 @@
 // DenoiserConfig::correction_net_width): the x0 network's F says what the conditions predict, the
 // residual r = x_t - sqrt(abar_t) F what x_t still holds, and this net learns, over a few frames and
 // across all features at once, which part of r is motion. A linear convolution over frames (a
-// space-time Wiener filter, learnt in tens of steps like the per-feature filter) plus two
-// convolutions with GELU, the condition token z_t (noise level and text) as a scale and shift on
-// their hidden channels; the linear path and the output convolution are zero at the start, so a
-// trained x0 network carries over unchanged.
+// space-time Wiener filter) plus two convolutions with GELU, the condition token z_t (noise level and text) as a scale
+// and shift on their hidden channels; the linear path and the output convolution are zero at the start, so a trained x0
+// network carries over unchanged.
 #include <torch/torch.h>
 
 namespace pcmdm {

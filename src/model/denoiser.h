@@ -9,9 +9,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "model/correction_net.h"
-
 #include <string>
+
+#include "model/correction_net.h"
 
 namespace pcmdm {
 

@@ -33,7 +33,8 @@ json model_card(const MotionModel& model) {
   card["architecture"] = c.past_frames > 0 ? "pcmdm" : "mdm";
   card["denoiser"] = {{"latent_dim", c.latent_dim}, {"num_layers", c.num_layers},   {"num_heads", c.num_heads},
                       {"ff_dim", c.ff_dim},         {"past_frames", c.past_frames}, {"feature_dim", c.feature_dim}};
-  const json net = c.to_json();  // the skips, time_film and the learned filter, written only when on
+  const json net =
+      c.to_json();  // the skips, time_film, the learned filter and the correction net, written only when on
   for (const char* skip : {"input_skip", "skip_data_std", "skip_smooth_frames", "skip_root_data_std", "time_film",
                            "learned_filter_taps", "learned_filter_data_std", "learned_filter_time_basis",
                            "correction_net_width", "correction_net_frames", "correction_net_data_std"})

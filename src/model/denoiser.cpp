@@ -119,10 +119,12 @@ DenoiserImpl::DenoiserImpl(const DenoiserConfig& config) : config_(config) {
   if (config_.correction_net_width > 0) {
     std::vector<float> table;  // [timestep][sqrt(abar_t), c_in, c_out]
     const double sd = config_.correction_net_data_std;
-    for (const double abar : schedule.alphas_cumprod) {
+    const int max_t = config_.correction_net_max_t > 0 ? config_.correction_net_max_t : DenoiserConfig::kSkipTimesteps;
+    for (int t = 0; t < DenoiserConfig::kSkipTimesteps; ++t) {
+      const double abar = schedule.alphas_cumprod[size_t(t)];
       table.push_back(float(std::sqrt(abar)));
       table.push_back(float(1.0 / std::sqrt(abar * sd * sd + 1.0 - abar)));
-      table.push_back(float(sd * std::sqrt(wiener_gain((1.0 - abar) / abar, sd))));
+      table.push_back(t < max_t ? float(sd * std::sqrt(wiener_gain((1.0 - abar) / abar, sd))) : 0.0f);
     }
     correction_table_ = torch::tensor(table).view({DenoiserConfig::kSkipTimesteps, 3});
   }

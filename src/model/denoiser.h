@@ -86,6 +86,10 @@ struct DenoiserConfig {
   int correction_net_width = 0;
   int correction_net_frames = 5;          // each convolution's kernel over frames (odd)
   double correction_net_data_std = 0.22;  // sd above: x_0's assumed spread around F
+  // > 0: the correction only below this timestep (F alone at t >= it), so that above it the text
+  // and the transformer decide what of x_t counts. No weights: may change when resuming. 0 = at
+  // every noise level.
+  int correction_net_max_t = 0;
   static constexpr int kSkipTimesteps = 1000;
   bool any_skip() const { return input_skip || skip_data_std > 0; }
 

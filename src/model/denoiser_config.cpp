@@ -45,6 +45,7 @@ nlohmann::json DenoiserConfig::to_json() const {
     j["correction_net_width"] = correction_net_width;
     j["correction_net_frames"] = correction_net_frames;
     j["correction_net_data_std"] = correction_net_data_std;
+    if (correction_net_max_t > 0) j["correction_net_max_t"] = correction_net_max_t;
   }
   return j;
 }
@@ -94,13 +95,15 @@ DenoiserConfig DenoiserConfig::from_json(const nlohmann::json& j, const std::str
       c.correction_net_frames = read_int(v, where, key);
     else if (key == "correction_net_data_std")
       c.correction_net_data_std = read_double(v, where, key);
+    else if (key == "correction_net_max_t")
+      c.correction_net_max_t = read_int(v, where, key);
     else if (key == "learned_filter_time_basis") {
       check_input(v.is_boolean(), where, "\"learned_filter_time_basis\" must be true or false, got " + v.dump());
       c.learned_filter_time_basis = v.get<bool>();
     } else
       fail_input(where, "unknown key \"" + key + "\"");
   }
-  for (const char* key : {"correction_net_frames", "correction_net_data_std"})
+  for (const char* key : {"correction_net_frames", "correction_net_data_std", "correction_net_max_t"})
     check_input(!j.contains(key) || c.correction_net_width > 0, where,
                 std::string(key) + " shapes the correction net: it needs correction_net_width > 0");
   c.validate(where);
@@ -161,6 +164,7 @@ void DenoiserConfig::validate(const std::string& where) const {
               "learned_filter_time_basis feeds the learned filter: it needs learned_filter_taps > 0");
   check_range(correction_net_width, 0, 1024, where, "correction_net_width");
   check_range(correction_net_frames, 1, 15, where, "correction_net_frames");
+  check_range(correction_net_max_t, 0, kSkipTimesteps, where, "correction_net_max_t");
   check_input(correction_net_frames % 2 == 1, where,
               "correction_net_frames must be odd (a kernel centred on its frame), got " +
                   std::to_string(correction_net_frames));

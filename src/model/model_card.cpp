@@ -35,9 +35,10 @@ json model_card(const MotionModel& model) {
                       {"ff_dim", c.ff_dim},         {"past_frames", c.past_frames}, {"feature_dim", c.feature_dim}};
   const json net =
       c.to_json();  // the skips, time_film, the learned filter and the correction net, written only when on
-  for (const char* skip : {"input_skip", "skip_data_std", "skip_smooth_frames", "skip_root_data_std", "time_film",
-                           "learned_filter_taps", "learned_filter_data_std", "learned_filter_time_basis",
-                           "correction_net_width", "correction_net_frames", "correction_net_data_std"})
+  for (const char* skip :
+       {"input_skip", "skip_data_std", "skip_smooth_frames", "skip_root_data_std", "time_film", "learned_filter_taps",
+        "learned_filter_data_std", "learned_filter_time_basis", "correction_net_width", "correction_net_frames",
+        "correction_net_data_std", "correction_net_max_t"})
     if (net.contains(skip)) card["denoiser"][skip] = net[skip];
   card["parameters"] = {{"denoiser", parameter_count(*model.denoiser)},
                         {"text_encoder", model.text_module ? parameter_count(*model.text_module) : 0}};
@@ -120,6 +121,8 @@ std::string model_card_text(const json& card) {
                   d["correction_net_width"].get<int>(), d["correction_net_frames"].get<int>(),
                   d["correction_net_data_std"].get<double>());
     arch += buf;
+    if (d.value("correction_net_max_t", 0) > 0)
+      arch += " below t = " + std::to_string(d["correction_net_max_t"].get<int>());
   }
   line("architecture", arch);
   const json& n = card["parameters"];

@@ -284,8 +284,8 @@ std::string resume_conflict(const RunConfig& stored, const RunConfig& resumed) {
   if (stored.denoiser.correction_net_width == 0)
     for (const char* key : {"correction_net_width", "correction_net_frames", "correction_net_data_std"})
       net_b.erase(key);
-  for (const char* skip_key :
-       {"input_skip", "skip_data_std", "skip_smooth_frames", "skip_root_data_std", "learned_filter_data_std"}) {
+  for (const char* skip_key : {"input_skip", "skip_data_std", "skip_smooth_frames", "skip_root_data_std",
+                               "learned_filter_data_std", "correction_net_max_t"}) {
     net_a.erase(skip_key);
     net_b.erase(skip_key);
   }

@@ -492,6 +492,26 @@ TEST(Denoiser, CorrectionNetPassingItsScaledResidualIsTheWienerBlend) {
   EXPECT_LT(max_abs(corrected->forward(x_t, t, text, past) - blend->forward(x_t, t, text, past)), 1e-4);
 }
 
+// correction_net_max_t: the same weights correct below the cutoff and leave F alone at and above it.
+TEST(Denoiser, CorrectionNetMaxTLeavesTheHighNoiseLevelsToTheNetwork) {
+  torch::NoGradGuard no_grad;
+  Denoiser plain = make_eval_model();
+  DenoiserConfig c = small_config();
+  c.correction_net_width = 8;
+  Denoiser everywhere = with_weights_of(plain, c);
+  for (auto& p : everywhere->named_parameters(true))
+    if (p.key().rfind("correction_net.", 0) == 0) p.value().normal_(0.0, 0.3);
+  c.correction_net_max_t = 400;
+  Denoiser cut = with_weights_of(everywhere, c);
+  const torch::Tensor x_t = randn({4, 9, kD}), text = randn({4, kText}), past = randn({4, kPast, kD});
+  const torch::Tensor t = steps({0, 399, 400, 999});
+  const torch::Tensor a = everywhere->forward(x_t, t, text, past), b = cut->forward(x_t, t, text, past),
+                      f = plain->forward(x_t, t, text, past);
+  EXPECT_GT(max_abs(a - f), 1e-3);
+  EXPECT_LT(max_abs(b.slice(0, 0, 2) - a.slice(0, 0, 2)), kSame);
+  EXPECT_LT(max_abs(b.slice(0, 2, 4) - f.slice(0, 2, 4)), kSame);
+}
+
 TEST(Denoiser, CorrectionNetIsCheckedAndWrittenOnlyWhenOn) {
   DenoiserConfig c = small_config();
   EXPECT_FALSE(c.to_json().contains("correction_net_width"));
@@ -503,16 +523,20 @@ TEST(Denoiser, CorrectionNetIsCheckedAndWrittenOnlyWhenOn) {
   EXPECT_EQ(back.correction_net_width, 16);
   EXPECT_EQ(back.correction_net_frames, 7);
   EXPECT_DOUBLE_EQ(back.correction_net_data_std, 0.5);
+  EXPECT_FALSE(c.to_json().contains("correction_net_max_t"));
+  c.correction_net_max_t = 250;
+  EXPECT_EQ(DenoiserConfig::from_json(c.to_json()).correction_net_max_t, 250);
   const std::vector<std::pair<std::string, nlohmann::json>> bad_values = {
       {"correction_net_width", -1},   {"correction_net_width", 2000},  {"correction_net_width", "16"},
       {"correction_net_frames", 4},   {"correction_net_frames", 17},   {"correction_net_frames", 0},
-      {"correction_net_data_std", 0}, {"correction_net_data_std", 11}, {"correction_net_data_std", "0.2"}};
+      {"correction_net_data_std", 0}, {"correction_net_data_std", 11}, {"correction_net_data_std", "0.2"},
+      {"correction_net_max_t", -1},   {"correction_net_max_t", 1001}};
   for (const auto& [key, v] : bad_values) {
     nlohmann::json bad = c.to_json();
     bad[key] = v;
     EXPECT_THROW(DenoiserConfig::from_json(bad), Error) << key << " = " << v.dump();
   }
-  for (const char* key : {"correction_net_frames", "correction_net_data_std"}) {
+  for (const char* key : {"correction_net_frames", "correction_net_data_std", "correction_net_max_t"}) {
     nlohmann::json alone = small_config().to_json();  // shaping a net that is off
     alone[key] = c.to_json()[key];
     EXPECT_THROW(DenoiserConfig::from_json(alone), Error) << key;

@@ -105,6 +105,9 @@ TEST(TrainConfig, ASectionOverridesOnlyTheKeysItNames) {
   corrected.denoiser.correction_net_width = 64;
   EXPECT_EQ(resume_conflict(stored, corrected), "");
   EXPECT_NE(resume_conflict(corrected, stored).find("correction_net_"), std::string::npos);
+  RunConfig cut = corrected;  // its cutoff has no weights: it may change
+  cut.denoiser.correction_net_max_t = 250;
+  EXPECT_EQ(resume_conflict(corrected, cut), "");
   RunConfig narrower = corrected;  // its width and kernel shape its weights
   narrower.denoiser.correction_net_width = 32;
   EXPECT_NE(resume_conflict(corrected, narrower).find("correction_net_width"), std::string::npos);

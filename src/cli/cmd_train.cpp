@@ -151,15 +151,22 @@ std::string describe(const RunConfig& c) {
   std::string out = s;
   const TrainOptions& t = c.train;
   char extra[256];
-  std::snprintf(extra, sizeof extra,
-                "; ema %g, warm-up %lld, %s lr, geometric %g/%g/%g, min-SNR %g, history swap/drop %g/%g, text balance %g",
-                t.ema_decay, static_cast<long long>(t.warmup_steps), t.lr_schedule.c_str(), t.lambda_pos, t.lambda_vel,
-                t.lambda_fc, t.min_snr_gamma, t.history_swap_prob, t.history_drop_prob, t.balance_texts);
+  std::snprintf(
+      extra, sizeof extra,
+      "; ema %g, warm-up %lld, %s lr, geometric %g/%g/%g, min-SNR %g, history swap/drop %g/%g, text balance %g",
+      t.ema_decay, static_cast<long long>(t.warmup_steps), t.lr_schedule.c_str(), t.lambda_pos, t.lambda_vel,
+      t.lambda_fc, t.min_snr_gamma, t.history_swap_prob, t.history_drop_prob, t.balance_texts);
   out += extra;
   if (t.std_floor > 0) {
     std::snprintf(extra, sizeof extra, ", std floor %g", t.std_floor);
     out += extra;
   }
+  if (d.correction_net_width > 0) {
+    std::snprintf(extra, sizeof extra, ", correction net %d over %d frames", d.correction_net_width,
+                  d.correction_net_frames);
+    out += extra;
+  }
+  if (t.freeze_trained) out += ", only the branch trains (the rest frozen)";
   return out + (t.mirror ? ", mirror images" : "");
 }
 

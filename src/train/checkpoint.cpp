@@ -107,12 +107,15 @@ RunConfig checkpoint_config(const SafeTensorsFile& checkpoint, const std::string
 }
 
 namespace {
-// What a fine-tuning branch may switch on in a trained network: new weights that start at zero,
-// so the network computes what it did (DenoiserConfig::time_film, learned_filter_taps,
-// correction_net_width).
 const std::vector<std::string> kBranchAdds = {"time_film.", "learned_filter.", "learned_filter_time.",
                                               "correction_net."};
 }  // namespace
+
+bool is_branch_add(const std::string& denoiser_parameter) {
+  for (const std::string& prefix : kBranchAdds)
+    if (denoiser_parameter.rfind(prefix, 0) == 0) return true;
+  return false;
+}
 
 void restore_checkpoint(const SafeTensorsFile& checkpoint, const std::string& where, torch::nn::Module& denoiser,
                         torch::nn::Module& text, AdamW& optimizer, TrainProgress& progress) {

@@ -45,6 +45,11 @@ void write_checkpoint(const std::string& run_dir, const SafeTensorsFile& checkpo
 // Reads and verifies a checkpoint (format, checksum); BadInput naming the file otherwise.
 SafeTensorsFile read_checkpoint(const std::string& path);
 RunConfig checkpoint_config(const SafeTensorsFile& checkpoint, const std::string& where);
+// Whether a denoiser parameter (its name inside the denoiser, e.g. "correction_net.conv_out.weight")
+// belongs to what a fine-tuning branch may switch on in a trained network: new weights that start
+// at zero, so the network computes what it did (DenoiserConfig::time_film, learned_filter_taps,
+// correction_net_width). A checkpoint without them loads; TrainOptions::freeze_trained trains only them.
+bool is_branch_add(const std::string& denoiser_parameter);
 // Copies weights, optimiser state and progress into place (modules keep their device).
 void restore_checkpoint(const SafeTensorsFile& checkpoint, const std::string& where, torch::nn::Module& denoiser,
                         torch::nn::Module& text, AdamW& optimizer, TrainProgress& progress);

@@ -61,7 +61,8 @@ nlohmann::json TrainOptions::to_json() const {
                       {"balance_texts", balance_texts},
                       {"mirror", mirror},
                       {"val_every", val_every}};
-  if (std_floor > 0) j["std_floor"] = std_floor;  // absent = the data set's std, as in older runs
+  if (std_floor > 0) j["std_floor"] = std_floor;   // absent = the data set's std, as in older runs
+  if (freeze_trained) j["freeze_trained"] = true;  // absent = every weight trains, as in older runs
   return j;
 }
 
@@ -156,6 +157,8 @@ TrainOptions TrainOptions::from_json(const nlohmann::json& j, const std::string&
       o.mirror = json_bool(v, where, key);
     else if (key == "std_floor")
       o.std_floor = json_number(v, where, key);
+    else if (key == "freeze_trained")
+      o.freeze_trained = json_bool(v, where, key);
     else if (key == "val_every")
       o.val_every = json_int(v, where, key);
     else
@@ -257,12 +260,12 @@ std::string resume_conflict(const RunConfig& stored, const RunConfig& resumed) {
     return what + " differs";
   };
   nlohmann::json a = stored.train.to_json(), b = resumed.train.to_json();
-  // The schedule, the loss's weights, the text balance and the mirror images may change: none shapes
-  // the checkpoint's state, and the data order is a function of (seed, step, balance, mirror), so a
-  // resumed run with new values is an exact fine-tuning branch of the stored one.
-  for (const char* free_key :
-       {"steps", "save_every", "keep_checkpoints", "val_every", "warmup_steps", "lr_schedule", "lr_decay_steps",
-        "min_lr", "min_snr_gamma", "lambda_pos", "lambda_vel", "lambda_fc", "balance_texts", "mirror"}) {
+  // The schedule, the loss's weights, the text balance, the mirror images and which weights train
+  // may change: none shapes the checkpoint's state, and the data order is a function of (seed, step,
+  // balance, mirror), so a resumed run with new values is an exact fine-tuning branch of the stored one.
+  for (const char* free_key : {"steps", "save_every", "keep_checkpoints", "val_every", "warmup_steps", "lr_schedule",
+                               "lr_decay_steps", "min_lr", "min_snr_gamma", "lambda_pos", "lambda_vel", "lambda_fc",
+                               "balance_texts", "mirror", "freeze_trained"}) {
     a.erase(free_key);
     b.erase(free_key);
   }

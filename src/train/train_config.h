@@ -56,7 +56,12 @@ struct TrainOptions {
   // become values of 100+ standard deviations (docs/QUALITY.md "Session 16"). The model is saved
   // with the floored std, so sampling uses it too. Part of the run: a resume may not change it.
   double std_floor = 0.0;
-  int64_t val_every = 0;           // validation measures every N steps (val.csv); 0 = off
+  // true: only the weights a branch switched on train (is_branch_add: the correction net, the learned
+  // filter, time_film); the rest of the denoiser and the text encoder stay those of the moving average
+  // (the weights that sample), frozen and evaluated without dropout. For a branch that adds a
+  // correction to a trained network without moving it. Needs --resume; may change at a resume.
+  bool freeze_trained = false;
+  int64_t val_every = 0;  // validation measures every N steps (val.csv); 0 = off
 
   // The learning rate at `step` (1-based) under warm-up and the schedule.
   double lr_at(int64_t step) const;
@@ -86,8 +91,8 @@ RunConfig apply_config_file(RunConfig base, const nlohmann::json& file, const st
 // The fields of two configs that must agree for `resumed` to continue `stored`; "" when they do,
 // else a sentence naming the first difference. steps, save_every, keep_checkpoints, val_every, the
 // learning-rate schedule (warmup_steps, lr_schedule, lr_decay_steps, min_lr) and the loss's weights
-// (min_snr_gamma, lambda_pos, lambda_vel, lambda_fc), balance_texts and mirror (a fine-tuning branch) may
-// change.
+// (min_snr_gamma, lambda_pos, lambda_vel, lambda_fc), balance_texts, mirror and freeze_trained (a
+// fine-tuning branch) may change.
 std::string resume_conflict(const RunConfig& stored, const RunConfig& resumed);
 
 }  // namespace pcmdm

@@ -32,10 +32,22 @@ uLong crc_bytes(uLong crc, const void* data, size_t n) {
   return crc32(crc, reinterpret_cast<const Bytef*>(data), uInt(n));
 }
 
-AdamW::NamedParams named_parameters(torch::nn::Module& denoiser, torch::nn::Module& text) {
+// The weights that train; with `freeze_trained` only the branch's (is_branch_add), the others stop
+// requiring gradients, so the backward pass stays inside the branch.
+AdamW::NamedParams trained_parameters(torch::nn::Module& denoiser, torch::nn::Module& text, bool freeze_trained) {
   AdamW::NamedParams params;
-  for (const auto& p : denoiser.named_parameters(true)) params.emplace_back("denoiser." + p.key(), p.value());
-  for (const auto& p : text.named_parameters(true)) params.emplace_back("text." + p.key(), p.value());
+  for (const auto& p : denoiser.named_parameters(true)) {
+    if (freeze_trained && !is_branch_add(p.key()))
+      p.value().requires_grad_(false);
+    else
+      params.emplace_back("denoiser." + p.key(), p.value());
+  }
+  for (const auto& p : text.named_parameters(true)) {
+    if (freeze_trained)
+      p.value().requires_grad_(false);
+    else
+      params.emplace_back("text." + p.key(), p.value());
+  }
   return params;
 }
 
@@ -149,9 +161,16 @@ Trainer::Trainer(const Dataset& dataset, RunConfig config, std::string run_dir, 
   AdamWOptions adam;
   adam.lr = config_.train.lr;
   adam.weight_decay = config_.train.weight_decay;
-  optimizer_.emplace(named_parameters(*denoiser_, *text_), adam);
-  progress_.rng = rng_.state();
   const TrainOptions& o = config_.train;
+  optimizer_.emplace(trained_parameters(*denoiser_, *text_, o.freeze_trained), adam);
+  check_input(!optimizer_->params().empty(), "training config",
+              "freeze_trained: the denoiser has no branch weights to train (switch on correction_net_width, "
+              "learned_filter_taps or time_film)");
+  if (o.freeze_trained) {  // the frozen network computes what it samples: no dropout
+    denoiser_->eval();
+    text_->eval();
+  }
+  progress_.rng = rng_.state();
   if (o.ema_decay > 0) {
     ema_denoiser_ = Denoiser(config_.denoiser);
     ema_text_ = BuiltinTextEncoder(config_.text_encoder, config_.vocabulary);
@@ -228,7 +247,15 @@ void Trainer::update_ema(int64_t step) {
   const double d = std::min(config_.train.ema_decay, (1.0 + double(step)) / (10.0 + double(step)));
   const std::vector<torch::Tensor> live = state_of(*denoiser_, *text_, false),
                                    ema = state_of(*ema_denoiser_, *ema_text_, false);
-  for (size_t i = 0; i < ema.size(); ++i) ema[i].mul_(d).add_(live[i], 1.0 - d);
+  for (size_t i = 0; i < ema.size(); ++i)
+    if (live[i].requires_grad()) ema[i].mul_(d).add_(live[i], 1.0 - d);  // frozen weights equal their average
+}
+
+void Trainer::freeze_at_ema() {
+  torch::NoGradGuard no_grad;
+  const std::vector<torch::Tensor> live = state_of(*denoiser_, *text_, true), ema = ema_tensors();
+  for (size_t i = 0; i < ema.size(); ++i)
+    if (!live[i].requires_grad()) live[i].copy_(ema[i]);
 }
 
 ValidationRecord Trainer::validate() {
@@ -276,6 +303,8 @@ ValidationRecord Trainer::validate() {
 bool Trainer::writes_files() const { return group_ == nullptr || group_->is_root(); }
 
 void Trainer::start() {
+  check_input(!config_.train.freeze_trained, "training config",
+              "freeze_trained trains a branch on a trained network: use it with --resume");
   log_.clear();
   if (writes_files()) {
     check_input(!file_exists(run_dir_ + "/run.json") && list_checkpoints(run_dir_).empty(), run_dir_,
@@ -307,6 +336,9 @@ void Trainer::adopt_root_state() {
   std::vector<torch::Tensor> tensors = optimizer_->param_tensors();
   if (ema_denoiser_)
     for (const torch::Tensor& t : ema_tensors()) tensors.push_back(t);
+  if (config_.train.freeze_trained)  // the frozen weights are in no optimiser
+    for (const torch::Tensor& t : state_of(*denoiser_, *text_, false))
+      if (!t.requires_grad()) tensors.push_back(t);
   std::vector<std::string> with_state = root.at("state").get<std::vector<std::string>>();
   for (const std::string& name : with_state) {
     check_input(by_name.count(name) > 0, group_->describe(), "rank 0 has optimiser state for unknown " + name);
@@ -347,6 +379,10 @@ void Trainer::resume(const std::function<void(const std::string&)>& on_message) 
     if (ema_denoiser_ && !restore_ema(f, path, *ema_denoiser_, *ema_text_)) {
       copy_weights_to_ema();
       if (on_message) on_message("the checkpoint has no moving average of the weights; it starts here");
+    }
+    if (ema_denoiser_ && config_.train.freeze_trained) {
+      freeze_at_ema();
+      if (on_message) on_message("freeze_trained: the network is frozen at its moving average; only the branch trains");
     }
     rng_ = TrainRng::from_state(progress_.rng);
     log_ = read_loss_log(run_dir_ + "/loss.csv", progress_.step);

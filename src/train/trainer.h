@@ -98,6 +98,7 @@ class Trainer {
   ObjectiveOptions objective_options() const;
   void update_ema(int64_t step);
   void copy_weights_to_ema();
+  void freeze_at_ema();  // freeze_trained: the frozen live weights (and buffers) become the average's
   std::vector<torch::Tensor> ema_tensors() const;  // parameters then buffers, as the live modules
   double clip_gradients();                         // returns the global norm before clipping
   bool writes_files() const;                       // one process, or rank 0 of a group

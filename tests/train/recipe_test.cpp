@@ -142,6 +142,58 @@ TEST(Recipe, RestartedMovingAverageStartsFromTheLiveWeights) {
   fs::remove_all(plain_dir);
 }
 
+// freeze_trained: a branch trains only the weights it switched on (here the correction net); the
+// rest is frozen at the stored run's moving average, the network that run samples with, so the
+// branch's model is the stored model plus a correction. A new run or a branch without new weights
+// is refused.
+TEST(Recipe, FreezeTrainedTrainsOnlyTheBranchOnTheMovingAverage) {
+  const Dataset data = with_validation_pairs();
+  const std::string dir = fresh_dir("recipe-freeze");
+  {
+    Trainer first(data, full_recipe(data, 4), dir, torch::kCPU);
+    first.start();
+    first.run();
+  }
+  const MotionModel stored = MotionModel::load(dir, torch::kCPU);  // the moving average
+  {
+    Trainer unfrozen(data, full_recipe(data, 4), dir, torch::kCPU);
+    unfrozen.resume();
+    bool differs = false;
+    for (const auto& p : stored.denoiser->named_parameters())
+      differs = differs || !p.value().equal(unfrozen.denoiser().named_parameters()[p.key()]);
+    ASSERT_TRUE(differs);  // the live weights are not the average, so the checks below can fail
+  }
+  RunConfig branch = full_recipe(data, 8);
+  branch.denoiser.correction_net_width = 8;
+  branch.train.freeze_trained = true;
+  Trainer second(data, branch, dir, torch::kCPU);
+  for (const auto& [name, p] : second.optimizer().params())
+    EXPECT_EQ(name.rfind("denoiser.correction_net.", 0), 0u) << name << " should be frozen";
+  second.resume();
+  ASSERT_EQ(second.run().status, TrainResult::Status::Finished);
+  const MotionModel branched = MotionModel::load(dir, torch::kCPU);
+  auto live = second.denoiser().named_parameters();
+  auto saved = branched.denoiser->named_parameters();
+  for (const auto& p : stored.denoiser->named_parameters()) {
+    EXPECT_TRUE(p.value().equal(live[p.key()])) << p.key() << ": the live weight moved";
+    EXPECT_TRUE(p.value().equal(saved[p.key()])) << p.key() << ": the saved weight moved";
+  }
+  auto saved_text = branched.text_module->named_parameters();
+  for (const auto& p : stored.text_module->named_parameters())
+    EXPECT_TRUE(p.value().equal(saved_text[p.key()])) << p.key();
+  EXPECT_GT(saved["correction_net.conv_out.weight"].abs().max().item<double>(), 0.0);
+  EXPECT_FALSE(second.denoiser().is_training());  // frozen at what samples: no dropout
+  fs::remove_all(dir);
+
+  const std::string new_dir = fresh_dir("recipe-freeze-new");
+  Trainer fresh(data, branch, new_dir, torch::kCPU);
+  EXPECT_THROW(fresh.start(), Error);
+  RunConfig nothing_to_train = full_recipe(data, 8);
+  nothing_to_train.train.freeze_trained = true;
+  EXPECT_THROW(Trainer(data, nothing_to_train, new_dir, torch::kCPU), Error);
+  fs::remove_all(new_dir);
+}
+
 TEST(Recipe, HistoryAugmentationDrawsOtherPairsAndDropsSome) {
   TrainRng rng(3);
   int swapped = 0, dropped = 0, total = 0;

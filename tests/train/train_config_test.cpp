@@ -64,6 +64,7 @@ TEST(TrainConfig, ASectionOverridesOnlyTheKeysItNames) {
   reweighted.train.lambda_fc = 600;
   reweighted.train.balance_texts = 0.5;
   reweighted.train.mirror = true;
+  reweighted.train.freeze_trained = true;
   EXPECT_EQ(resume_conflict(stored, reweighted), "");
   RunConfig skipped = stored;  // and so is the denoiser's input skip (same weights, new x0_hat)
   skipped.denoiser.input_skip = true;
@@ -121,6 +122,11 @@ TEST(TrainConfig, ASectionOverridesOnlyTheKeysItNames) {
   EXPECT_FALSE(stored.train.to_json().contains("std_floor"));  // written only when on
   nlohmann::json bad = floored.train.to_json();
   bad["std_floor"] = -1;
+  EXPECT_THROW(TrainOptions::from_json(bad, "t"), Error);
+  EXPECT_TRUE(TrainOptions::from_json(reweighted.train.to_json(), "t").freeze_trained);
+  EXPECT_FALSE(stored.train.to_json().contains("freeze_trained"));  // written only when on
+  bad = stored.train.to_json();
+  bad["freeze_trained"] = 1;
   EXPECT_THROW(TrainOptions::from_json(bad, "t"), Error);
   RunConfig wider = stored;  // where a shape change is not
   wider.denoiser.ff_dim *= 2;

@@ -57,9 +57,9 @@ struct TrainOptions {
   // with the floored std, so sampling uses it too. Part of the run: a resume may not change it.
   double std_floor = 0.0;
   // true: only the weights a branch switched on train (is_branch_add: the correction net, the learned
-  // filter, time_film); the rest of the denoiser and the text encoder stay those of the moving average
-  // (the weights that sample), frozen and evaluated without dropout. For a branch that adds a
-  // correction to a trained network without moving it. Needs --resume; may change at a resume.
+  // filter, time_film); the rest of the denoiser and the text encoder are set to the moving average
+  // (the weights that sample; without one, they stay as stored), frozen and evaluated without dropout. For a branch
+  // that adds a correction to a trained network without moving it. Needs --resume; may change at a resume.
   bool freeze_trained = false;
   int64_t val_every = 0;  // validation measures every N steps (val.csv); 0 = off
 

@@ -166,6 +166,10 @@ std::string describe(const RunConfig& c) {
                   d.correction_net_frames);
     out += extra;
   }
+  if (t.still_below > 0) {
+    std::snprintf(extra, sizeof extra, ", held poses left out (below %g)", t.still_below);
+    out += extra;
+  }
   if (t.freeze_trained) out += ", only the branch trains (the rest frozen)";
   return out + (t.mirror ? ", mirror images" : "");
 }
@@ -201,6 +205,15 @@ void run_train(const TrainArgs& a) {
     }
   } else
     trainer->start();
+  if (config.train.still_below > 0) {
+    const TrainingSet& set = trainer->training_set();
+    char line[200];
+    std::snprintf(line, sizeof line,
+                  "held poses left out: %lld of %lld training samples have a segment sweeping less than %g of "
+                  "its take's typical (upper-quartile) sweep",
+                  static_cast<long long>(set.left_out()), static_cast<long long>(set.size()), config.train.still_below);
+    say(line);
+  }
   say("pcmdm train: " + describe(config) + "; " + std::to_string(config.train.steps) + " steps on " +
       (device.is_cuda() ? "cuda" : "cpu (" + threads + ")") +
       (group ? "; data-parallel, " + std::to_string(group->world_size()) + " ranks (" + group->describe() + "), " +

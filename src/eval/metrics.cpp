@@ -124,14 +124,6 @@ MeanInterval mean_interval(const std::vector<double>& values) {
   return r;
 }
 
-JointTrack JointTrack::from_float(const std::vector<float>& values, int n_frames, int n_joints) {
-  if (values.size() != size_t(n_frames) * n_joints * 3) fail_internal("JointTrack: size mismatch");
-  JointTrack t;
-  t.n_frames = n_frames, t.n_joints = n_joints;
-  t.xyz.assign(values.begin(), values.end());
-  return t;
-}
-
 double pose_distance(const JointTrack& track, int frame_a, int frame_b) {
   double sum = 0;
   for (int j = 0; j < track.n_joints; ++j) {
@@ -275,32 +267,6 @@ double mean_root_speed(const JointTrack& track, double fps, int first, int count
     sum += std::hypot(b[0] - a[0], b[2] - a[2]);
   }
   return sum * fps / double(count - 1);
-}
-
-double body_motion(const JointTrack& track, int first, int count) {
-  std::vector<int> joints;
-  for (int j = 1; j < track.n_joints; ++j) joints.push_back(j);
-  return body_motion(track, first, count, joints);
-}
-
-double body_motion(const JointTrack& track, int first, int count, const std::vector<int>& joints) {
-  if (first < 0 || count < 0 || first + count > track.n_frames) fail_internal("body_motion: frames outside the track");
-  for (int j : joints)
-    if (j < 0 || j >= track.n_joints) fail_internal("body_motion: joint outside the track");
-  if (count < 2 || joints.empty()) return 0.0;
-  double sum = 0;
-  for (int j : joints) {
-    double mean[3] = {0, 0, 0}, sq = 0;
-    for (int t = first; t < first + count; ++t)
-      for (int d = 0; d < 3; ++d) mean[d] += (track.at(t, j)[d] - track.at(t, 0)[d]) / count;
-    for (int t = first; t < first + count; ++t)
-      for (int d = 0; d < 3; ++d) {
-        const double e = track.at(t, j)[d] - track.at(t, 0)[d] - mean[d];
-        sq += e * e;
-      }
-    sum += std::sqrt(sq / count);
-  }
-  return sum / double(joints.size());
 }
 
 std::vector<int> torso_joints(const std::vector<std::string>& joint_names, const std::vector<int>& parents) {

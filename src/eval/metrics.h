@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "motion/joint_track.h"  // JointTrack, body_motion
+
 namespace pcmdm {
 
 // ---- Embedding metrics (rows of [N, E] tensors; any float dtype, any device) ----
@@ -42,16 +44,7 @@ struct MeanInterval {
 };
 MeanInterval mean_interval(const std::vector<double>& values);
 
-// ---- Joint-position metrics ----
-
-// Joint positions [n_frames, n_joints, 3], Y up, metres.
-struct JointTrack {
-  int n_frames = 0, n_joints = 0;
-  std::vector<double> xyz;
-  const double* at(int t, int j) const { return xyz.data() + (size_t(t) * n_joints + j) * 3; }
-  double* at(int t, int j) { return xyz.data() + (size_t(t) * n_joints + j) * 3; }
-  static JointTrack from_float(const std::vector<float>& values, int n_frames, int n_joints);
-};
+// ---- Joint-position metrics (JointTrack and body_motion: motion/joint_track.h) ----
 
 // Mean over joints of |p_j(a) - p_j(b)|.
 double pose_distance(const JointTrack& track, int frame_a, int frame_b);
@@ -113,14 +106,6 @@ FootSkating foot_skating(const JointTrack& track, const std::vector<int>& feet, 
 
 // Mean horizontal (x, z) speed of the root (joint 0) over frames [first, first + count), m/s.
 double mean_root_speed(const JointTrack& track, double fps, int first, int count);
-
-// Body motion inside [first, first + count): every non-root joint's position relative to the root,
-// its RMS distance from its own mean over the frames, averaged over the joints (m). A body holding
-// one pose scores 0 however far it travels; a bow, a kick or a wave scores what the limbs sweep.
-// It catches what the evaluator's R-precision cannot: a frozen pose typical enough to be recognised.
-double body_motion(const JointTrack& track, int first, int count);
-// The same over the given joints only (none: 0).
-double body_motion(const JointTrack& track, int first, int count, const std::vector<int>& joints);
 
 // The torso: the joints on the chain from the root to the head (the first joint whose name holds
 // "head", any case), the root excluded: Bandai's Spine, Chest, Neck, Head; SMPL's Spine1-3, Neck,

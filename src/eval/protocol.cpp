@@ -417,12 +417,8 @@ MotionTrack motion_track(const Skeleton& skeleton, double fps, const std::vector
   const DecodedMotion decoded = decode_features(skeleton, std::move(f), fps);
   const Skeleton& s = decoded.skeleton;
   const Motion& m = decoded.motion;
-  MotionTrack t;  // joints in double precision (the decoded ones are float, as written to files)
-  const std::vector<Vec3> p = forward_kinematics(s, m);
-  t.joints.n_frames = m.n_frames, t.joints.n_joints = m.n_joints;
-  t.joints.xyz.reserve(p.size() * 3);
-  for (const Vec3& v : p)
-    for (double c : v) t.joints.xyz.push_back(c * s.metres_per_unit);
+  MotionTrack t;
+  t.joints = joint_track(s, m);  // double precision (the decoded joints are float, as written to files)
   const FeatureOptions robust{HeadingMode::Robust, false};
   for (int frame = 0; frame < m.n_frames; ++frame) {
     const Mat3 h = canonical_heading(s, m.slice(frame, 1), robust);  // = rotation about +Y by the yaw

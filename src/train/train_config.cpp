@@ -61,8 +61,9 @@ nlohmann::json TrainOptions::to_json() const {
                       {"balance_texts", balance_texts},
                       {"mirror", mirror},
                       {"val_every", val_every}};
-  if (std_floor > 0) j["std_floor"] = std_floor;   // absent = the data set's std, as in older runs
-  if (freeze_trained) j["freeze_trained"] = true;  // absent = every weight trains, as in older runs
+  if (std_floor > 0) j["std_floor"] = std_floor;        // absent = the data set's std, as in older runs
+  if (freeze_trained) j["freeze_trained"] = true;       // absent = every weight trains, as in older runs
+  if (still_below > 0) j["still_below"] = still_below;  // absent = every sample, as in older runs
   return j;
 }
 
@@ -159,6 +160,8 @@ TrainOptions TrainOptions::from_json(const nlohmann::json& j, const std::string&
       o.std_floor = json_number(v, where, key);
     else if (key == "freeze_trained")
       o.freeze_trained = json_bool(v, where, key);
+    else if (key == "still_below")
+      o.still_below = json_number(v, where, key);
     else if (key == "val_every")
       o.val_every = json_int(v, where, key);
     else
@@ -193,6 +196,8 @@ void TrainOptions::validate(const std::string& where) const {
               "history_swap_prob and history_drop_prob must be >= 0 and sum to at most 1");
   check_input(std::isfinite(balance_texts) && balance_texts >= 0 && balance_texts <= 1, where,
               "balance_texts must be in [0, 1] (0 = off)");
+  check_input(std::isfinite(still_below) && still_below >= 0 && still_below < 1, where,
+              "still_below must be in [0, 1), a share of the take's largest sweep (0 = off)");
   check_input(val_every >= 0, where, "val_every must be >= 0 (0 = off)");
   check_input(std::isfinite(std_floor) && std_floor >= 0 && std_floor <= 10, where,
               "std_floor must be in [0, 10] (0 = the data set's std)");
@@ -260,12 +265,13 @@ std::string resume_conflict(const RunConfig& stored, const RunConfig& resumed) {
     return what + " differs";
   };
   nlohmann::json a = stored.train.to_json(), b = resumed.train.to_json();
-  // The schedule, the loss's weights, the text balance, the mirror images and which weights train
-  // may change: none shapes the checkpoint's state, and the data order is a function of (seed, step,
-  // balance, mirror), so a resumed run with new values is an exact fine-tuning branch of the stored one.
+  // The schedule, the loss's weights, the text balance, the mirror images, the held poses left out
+  // and which weights train may change: none shapes the checkpoint's state, and the data order is a
+  // function of (seed, step, balance, mirror, still_below), so a resumed run with new values is an exact fine-tuning
+  // branch of the stored one.
   for (const char* free_key : {"steps", "save_every", "keep_checkpoints", "val_every", "warmup_steps", "lr_schedule",
                                "lr_decay_steps", "min_lr", "min_snr_gamma", "lambda_pos", "lambda_vel", "lambda_fc",
-                               "balance_texts", "mirror", "freeze_trained"}) {
+                               "balance_texts", "mirror", "freeze_trained", "still_below"}) {
     a.erase(free_key);
     b.erase(free_key);
   }

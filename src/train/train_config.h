@@ -51,6 +51,11 @@ struct TrainOptions {
   double history_drop_prob = 0.0;  // segment 2 trained without a past
   double balance_texts = 0.0;      // rare instructions drawn more often (TrainingSet::balance_texts); 0 = off
   bool mirror = false;             // every sample also mirrored left/right, texts too (motion/mirror.h)
+  // > 0: a training sample is not drawn when one of its segments holds still: its most-moving joint
+  // sweeps less than this share of the most any segment of the same take sweeps (the standing
+  // before and after a bow, cut into windows with the bow's text; TrainingSet::leave_out_still).
+  // 0 = every sample.
+  double still_below = 0.0;
   // > 0: the features are normalised with max(std, std_floor) per feature instead of the data set's
   // std, so the near-constant components of the hinge joints' rotations (std down to 3e-5) do not
   // become values of 100+ standard deviations (docs/QUALITY.md "Session 16"). The model is saved

@@ -138,6 +138,7 @@ Trainer::Trainer(const Dataset& dataset, RunConfig config, std::string run_dir, 
       training_set_(dataset, config_.train.samples, config_.train.seed, Split::Train, config_.train.mirror, std_),
       rng_(config_.train.seed) {
   training_set_.balance_texts(config_.train.balance_texts);
+  training_set_.leave_out_still(config_.train.still_below);
   check_input(config_.denoiser.feature_dim == dataset.dim, "training config",
               "feature_dim does not match the data (" + std::to_string(dataset.dim) + ")");
   check_input(config_.train.samples == SampleSource::Clips ||

@@ -79,10 +79,11 @@ class Trainer {
 
   int64_t step() const { return progress_.step; }
   const RunConfig& config() const { return config_; }
+  const TrainingSet& training_set() const { return training_set_; }
   DenoiserImpl& denoiser() { return *denoiser_; }
   BuiltinTextEncoderImpl& text_encoder() { return *text_; }
   AdamW& optimizer() { return *optimizer_; }
-  void save();  // a checkpoint at the current step, the model folder, loss.csv and loss.png
+  void save();        // a checkpoint at the current step, the model folder, loss.csv and loss.png
   void save_model();  // the model folder (the moving average when there is one), loss.png, val.png
   // The validation measures (val.csv) on the fixed validation set; empty without a val split.
   ValidationRecord validate();

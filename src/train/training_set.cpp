@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <map>
 
+#include "motion/features.h"
+#include "motion/joint_track.h"
 #include "motion/mirror.h"
 #include "util/error.h"
 
@@ -23,6 +26,51 @@ TrainBatch TrainBatch::to(torch::Device device) const {
   return b;
 }
 
+namespace {
+// What each segment's most-moving joint sweeps (largest_joint_motion, m), from the sample's raw
+// (unnormalised) features.
+std::vector<double> segment_sweeps(const Dataset& dataset, const Sample& sample) {
+  Features f;
+  f.dim = dataset.dim;
+  f.n_frames = sample.n_frames();
+  f.values.assign(sample.features.begin(), sample.features.end());
+  const JointTrack track = joint_track(dataset.skeleton, features_to_motion(dataset.skeleton, f, dataset.fps));
+  std::vector<double> out;
+  int first = 0;
+  for (const Segment& seg : sample.segments) {
+    out.push_back(largest_joint_motion(track, first, seg.n_frames));
+    first += seg.n_frames;
+  }
+  return out;
+}
+
+// Per sample: its stillest segment's sweep as a share of the take's typical action sweep, the upper
+// quartile of the sweeps of every segment cut from the same take (its source) among `samples`; 1
+// for a take that never moves. A quartile, not the largest: a take whose gesture is small can hold
+// one large move (stepping into place), and a maximum would call all its gestures still.
+std::vector<double> least_sweep_shares(const Dataset& dataset, const std::vector<const Sample*>& samples) {
+  std::vector<double> least(samples.size());
+  std::map<std::string, std::vector<double>> take_sweeps;
+  for (size_t i = 0; i < samples.size(); ++i) {
+    const std::vector<double> sweeps = segment_sweeps(dataset, *samples[i]);
+    least[i] = *std::min_element(sweeps.begin(), sweeps.end());
+    std::vector<double>& all = take_sweeps[samples[i]->source];
+    all.insert(all.end(), sweeps.begin(), sweeps.end());
+  }
+  std::map<std::string, double> typical;
+  for (auto& [take, sweeps] : take_sweeps) {
+    const size_t k = (sweeps.size() * 3) / 4;
+    std::nth_element(sweeps.begin(), sweeps.begin() + std::ptrdiff_t(k), sweeps.end());
+    typical[take] = sweeps[k];
+  }
+  for (size_t i = 0; i < samples.size(); ++i) {
+    const double reference = typical[samples[i]->source];
+    least[i] = reference > 0 ? std::min(1.0, least[i] / reference) : 1.0;
+  }
+  return least;
+}
+}  // namespace
+
 TrainingSet::TrainingSet(const Dataset& dataset, SampleSource source, uint64_t seed, Split split, bool mirror,
                          const std::vector<float>& std)
     : dim_(dataset.dim), seed_(seed) {
@@ -36,14 +84,14 @@ TrainingSet::TrainingSet(const Dataset& dataset, SampleSource source, uint64_t s
   };
   if (source != SampleSource::Pairs) take(dataset.clips);
   if (source != SampleSource::Clips) take(dataset.pairs);
-  for (const Sample* s : chosen) items_.push_back({s->features, s->segments});
+  const std::vector<double> shares = least_sweep_shares(dataset, chosen);
+  for (size_t i = 0; i < chosen.size(); ++i) items_.push_back({chosen[i]->features, chosen[i]->segments, shares[i]});
   if (mirror && !chosen.empty()) add_mirror_images(dataset);
   check_input(std.empty() || int(std.size()) == dim_, "dataset " + dataset.name,
               "the normalisation's std has " + std::to_string(std.size()) + " values for " + std::to_string(dim_) +
                   " features");
   const std::vector<float>& sd = std.empty() ? dataset.std : std;
-  for (Item& item : items_)
-    dataset.normalise(item.features.data(), int(item.features.size() / size_t(dim_)), sd);
+  for (Item& item : items_) dataset.normalise(item.features.data(), int(item.features.size() / size_t(dim_)), sd);
   check_input(!items_.empty(), "dataset " + dataset.name,
               std::string("its ") + split_name(split) + " split has no " +
                   (source == SampleSource::Clips   ? "clips"
@@ -75,6 +123,7 @@ void TrainingSet::add_mirror_images(const Dataset& dataset) {
     for (size_t row = 0; row < image.features.size(); row += size_t(dim_))
       mirror_frame(mirror, &items_[i].features[row], &image.features[row]);
     image.segments = items_[i].segments;
+    image.least_sweep_share = items_[i].least_sweep_share;
     for (Segment& seg : image.segments)
       for (std::string& text : seg.texts) text = mirror_text(text);
     items_.push_back(std::move(image));
@@ -83,14 +132,39 @@ void TrainingSet::add_mirror_images(const Dataset& dataset) {
 
 void TrainingSet::balance_texts(double alpha) {
   check_input(alpha >= 0.0 && alpha <= 1.0, "balance_texts", "must be in [0, 1], got " + std::to_string(alpha));
+  balance_alpha_ = alpha;
+  build_pool();
+}
+
+void TrainingSet::leave_out_still(double share) {
+  check_input(std::isfinite(share) && share >= 0.0 && share < 1.0, "still_below",
+              "must be in [0, 1) (a share of the take's largest sweep; 0 = off), got " + std::to_string(share));
+  const double before = still_below_;
+  still_below_ = share;
+  if (kept() == 0) {
+    still_below_ = before;
+    fail_input("still_below", "leaves out every training sample");
+  }
+  build_pool();
+}
+
+int64_t TrainingSet::kept() const {
+  int64_t n = 0;
+  for (int64_t i = 0; i < size(); ++i) n += kept_item(i);
+  return n;
+}
+
+void TrainingSet::build_pool() {
   std::map<std::string, int64_t> count;
-  for (const Item& item : items_) ++count[item.segments[0].texts[0]];
+  for (int64_t i = 0; i < size(); ++i)
+    if (kept_item(i)) ++count[items_[size_t(i)].segments[0].texts[0]];
   int64_t most = 0;
   for (const auto& [text, n] : count) most = std::max(most, n);
   pool_.clear();
   for (int64_t i = 0; i < size(); ++i) {
+    if (!kept_item(i)) continue;
     const double share = double(most) / double(count[items_[size_t(i)].segments[0].texts[0]]);
-    const int64_t repeats = std::max<int64_t>(1, std::llround(std::pow(share, alpha)));
+    const int64_t repeats = std::max<int64_t>(1, std::llround(std::pow(share, balance_alpha_)));
     pool_.insert(pool_.end(), size_t(repeats), i);
   }
   cached_epoch_ = -1;

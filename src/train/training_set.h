@@ -56,6 +56,18 @@ class TrainingSet {
   // (at least 1), where n is how many samples share its first segment's canonical text and n_max the
   // most any text has. alpha 0 (the default) is one of each; 1 gives every text about the same share.
   void balance_texts(double alpha);
+  // Samples with a segment that holds still are left out of every epoch: one whose most-moving
+  // joint sweeps (largest_joint_motion, motion/joint_track.h) less than `share` of the most any
+  // segment cut from the same take sweeps. Those are the frames before and after the action in its
+  // take (standing, then the bow), cut into windows that carry the action's text: they teach that
+  // the action need not happen. Relative to the take, because a style's whole gesture can be
+  // smaller than another style's standing sway (a feminine wave moves the hand 5-9 mm). 0 keeps
+  // every sample. BadInput when nothing would be left. Combines with balance_texts (which counts
+  // the samples kept).
+  void leave_out_still(double share);
+  int64_t left_out() const { return size() - kept(); }
+  // Per item: its stillest segment's sweep as a share of its take's largest (1: a take that never moves).
+  double least_sweep_share(int64_t item) const { return items_[size_t(item)].least_sweep_share; }
   int64_t epoch_size() const { return int64_t(pool_.size()); }
   int dim() const { return dim_; }
   int min_segment_frames() const { return min_segment_frames_; }
@@ -77,16 +89,21 @@ class TrainingSet {
   struct Item {
     std::vector<float> features;  // normalised, sum(n_frames) x dim
     std::vector<Segment> segments;
+    double least_sweep_share = 1;  // see least_sweep_share() (a mirror image: its original's)
   };
   std::vector<Item> items_;
   int dim_ = 0;
   int min_segment_frames_ = 0;
   uint64_t seed_ = 0;
   int64_t cached_epoch_ = -1;
-  std::vector<int64_t> pool_;   // one epoch's samples before shuffling (indices into items_, repeated)
+  double balance_alpha_ = 0.0, still_below_ = 0.0;
+  std::vector<int64_t> pool_;  // one epoch's samples before shuffling (indices into items_, repeated)
   std::vector<int64_t> order_;
 
   void add_mirror_images(const Dataset& dataset);
+  bool kept_item(int64_t i) const { return items_[size_t(i)].least_sweep_share >= still_below_; }
+  int64_t kept() const;
+  void build_pool();
   SegmentBatch pad(const std::vector<const Item*>& rows, const std::vector<size_t>& phrasings, int segment) const;
 };
 

@@ -65,6 +65,7 @@ TEST(TrainConfig, ASectionOverridesOnlyTheKeysItNames) {
   reweighted.train.balance_texts = 0.5;
   reweighted.train.mirror = true;
   reweighted.train.freeze_trained = true;
+  reweighted.train.still_below = 0.2;
   EXPECT_EQ(resume_conflict(stored, reweighted), "");
   RunConfig skipped = stored;  // and so is the denoiser's input skip (same weights, new x0_hat)
   skipped.denoiser.input_skip = true;
@@ -128,6 +129,13 @@ TEST(TrainConfig, ASectionOverridesOnlyTheKeysItNames) {
   bad = stored.train.to_json();
   bad["freeze_trained"] = 1;
   EXPECT_THROW(TrainOptions::from_json(bad, "t"), Error);
+  EXPECT_DOUBLE_EQ(TrainOptions::from_json(reweighted.train.to_json(), "t").still_below, 0.2);
+  EXPECT_FALSE(stored.train.to_json().contains("still_below"));  // written only when on
+  for (const nlohmann::json& v : {nlohmann::json(1.0), nlohmann::json(-0.1), nlohmann::json("0.2")}) {
+    bad = stored.train.to_json();
+    bad["still_below"] = v;
+    EXPECT_THROW(TrainOptions::from_json(bad, "t"), Error) << v.dump();
+  }
   RunConfig wider = stored;  // where a shape change is not
   wider.denoiser.ff_dim *= 2;
   EXPECT_NE(resume_conflict(stored, wider).find("ff_dim"), std::string::npos);

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
 
 #include "train_test_data.h"
@@ -55,6 +56,53 @@ TEST(TrainingSet, BalancingDrawsRareTextsMoreOftenAndOffKeepsTheOrder) {
   }
   EXPECT_THROW(full.balance_texts(1.5), Error);
   EXPECT_THROW(full.balance_texts(-0.1), Error);
+}
+
+// A sample's segment as a held pose: every frame its first, the root at rest.
+void hold_segment(const Dataset& data, Sample& sample, int segment) {
+  int first = 0;
+  for (int k = 0; k < segment; ++k) first += sample.segments[size_t(k)].n_frames;
+  const size_t row = size_t(data.dim);
+  for (int t = first; t < first + sample.segments[size_t(segment)].n_frames; ++t) {
+    std::copy_n(sample.features.begin() + std::ptrdiff_t(size_t(first) * row), row,
+                sample.features.begin() + std::ptrdiff_t(size_t(t) * row));
+    sample.features[size_t(t) * row + 1] = sample.features[size_t(t) * row + 2] = 0;  // root velocity
+  }
+}
+
+TEST(TrainingSet, HeldPosesUnderAnActionsTextAreLeftOutWhenAsked) {
+  Dataset data = synthetic_dataset(2, 4);  // two takes of 4 pairs each, every segment moving
+  hold_segment(data, data.pairs[1], 1);    // take 0: two pairs with a segment standing still
+  hold_segment(data, data.pairs[2], 0);
+  TrainingSet set(data, SampleSource::Pairs, 11);
+  ASSERT_EQ(set.size(), 8);
+  for (int64_t i = 0; i < set.size(); ++i) {
+    if (i == 1 || i == 2)
+      EXPECT_LT(set.least_sweep_share(i), 1e-6) << i;  // a held segment sweeps nothing
+    else
+      EXPECT_GT(set.least_sweep_share(i), 0.5) << i;  // the others, about their take's typical sweep
+  }
+  TrainingSet all(data, SampleSource::Pairs, 11);
+  set.leave_out_still(0.0);  // off: the same order as a set never asked
+  for (int k = 0; k < 24; ++k) EXPECT_EQ(set.item_at(k), all.item_at(k));
+  set.leave_out_still(0.2);
+  EXPECT_EQ(set.left_out(), 2);
+  EXPECT_EQ(set.epoch_size(), 6);
+  for (int k = 0; k < 3 * 6; ++k) EXPECT_TRUE(set.item_at(k) != 1 && set.item_at(k) != 2) << k;
+  set.balance_texts(1.0);  // the balance counts the samples kept: take 0's text 2, take 1's 4
+  EXPECT_EQ(set.epoch_size(), 2 * 2 + 4);
+  set.leave_out_still(0.0);  // all back, the balance kept: 4 + 4
+  EXPECT_EQ(set.left_out(), 0);
+  EXPECT_EQ(set.epoch_size(), 8);
+  EXPECT_THROW(set.leave_out_still(1.0), Error);
+  EXPECT_THROW(set.leave_out_still(-0.1), Error);
+
+  Dataset half_still = synthetic_dataset(1, 2);  // one take, each pair half held: nothing moves enough
+  hold_segment(half_still, half_still.pairs[0], 0);
+  hold_segment(half_still, half_still.pairs[1], 1);
+  TrainingSet none(half_still, SampleSource::Pairs, 11);
+  EXPECT_THROW(none.leave_out_still(0.5), Error);
+  EXPECT_EQ(none.epoch_size(), 2);  // a refused threshold changes nothing
 }
 
 TEST(TrainingSet, BatchesArePaddedNormalisedSegmentsWithMasks) {

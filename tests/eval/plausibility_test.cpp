@@ -97,7 +97,7 @@ TEST(Plausibility, BodyMotionIsTheLimbsRmsSweep) {
   EXPECT_EQ(body_motion(t, 0, 1), 0.0);
 }
 
-TEST(Plausibility, BodyMotionOverSomeJointsCountsOnlyThose) {
+TEST(Plausibility, BodyMotionOverSomeJointsCountsOnlyThoseAndTheLargestJointMotionIsOneJoints) {
   const int n = 40;
   std::vector<double> x(n), y(n, 0.0);
   for (int f = 0; f < n; ++f) x[size_t(f)] = 0.2 * std::sin(2 * M_PI * f / 20.0);
@@ -107,17 +107,10 @@ TEST(Plausibility, BodyMotionOverSomeJointsCountsOnlyThose) {
   EXPECT_NEAR(body_motion(t, 0, n, {2}), 0.2 / std::sqrt(2.0), 1e-9);
   EXPECT_NEAR(body_motion(t, 0, n), 0.1 / std::sqrt(2.0), 1e-9);  // the mean over both
   EXPECT_EQ(body_motion(t, 0, n, {}), 0.0);
-}
-
-TEST(Plausibility, TheLargestJointMotionIsTheMostMovingJointsSweep) {
-  const int n = 40;
-  std::vector<double> x(n), y(n, 0.0);
-  for (int f = 0; f < n; ++f) x[size_t(f)] = 0.2 * std::sin(2 * M_PI * f / 20.0);
-  JointTrack t = walker(n, 30, 0.0, x, y);
-  for (int f = 0; f < n; ++f) t.at(f, 1)[0] = 0.3;  // joint 1 held, joint 2 sweeps
+  // One joint's term, and the largest of them: the most-moving joint's sweep, not the mean.
   EXPECT_NEAR(joint_motion(t, 0, n, 1), 0.0, 1e-12);
   EXPECT_NEAR(joint_motion(t, 0, n, 2), 0.2 / std::sqrt(2.0), 1e-9);
-  EXPECT_NEAR(largest_joint_motion(t, 0, n), 0.2 / std::sqrt(2.0), 1e-9);  // not the mean over both
+  EXPECT_NEAR(largest_joint_motion(t, 0, n), 0.2 / std::sqrt(2.0), 1e-9);
   EXPECT_NEAR(largest_joint_motion(t, 20, 1), 0.0, 1e-12);
 }
 

@@ -197,7 +197,7 @@ void TrainOptions::validate(const std::string& where) const {
   check_input(std::isfinite(balance_texts) && balance_texts >= 0 && balance_texts <= 1, where,
               "balance_texts must be in [0, 1] (0 = off)");
   check_input(std::isfinite(still_below) && still_below >= 0 && still_below < 1, where,
-              "still_below must be in [0, 1), a share of the take's largest sweep (0 = off)");
+              "still_below must be in [0, 1), a share of the take's typical sweep (0 = off)");
   check_input(val_every >= 0, where, "val_every must be >= 0 (0 = off)");
   check_input(std::isfinite(std_floor) && std_floor >= 0 && std_floor <= 10, where,
               "std_floor must be in [0, 10] (0 = the data set's std)");

@@ -52,7 +52,7 @@ struct TrainOptions {
   double balance_texts = 0.0;      // rare instructions drawn more often (TrainingSet::balance_texts); 0 = off
   bool mirror = false;             // every sample also mirrored left/right, texts too (motion/mirror.h)
   // > 0: a training sample is not drawn when one of its segments holds still: its most-moving joint
-  // sweeps less than this share of the most any segment of the same take sweeps (the standing
+  // sweeps less than this share of its take's typical (upper-quartile) sweep (the standing
   // before and after a bow, cut into windows with the bow's text; TrainingSet::leave_out_still).
   // 0 = every sample.
   double still_below = 0.0;

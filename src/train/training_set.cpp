@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <limits>
 #include <map>
 
 #include "motion/features.h"
@@ -138,7 +137,7 @@ void TrainingSet::balance_texts(double alpha) {
 
 void TrainingSet::leave_out_still(double share) {
   check_input(std::isfinite(share) && share >= 0.0 && share < 1.0, "still_below",
-              "must be in [0, 1) (a share of the take's largest sweep; 0 = off), got " + std::to_string(share));
+              "must be in [0, 1) (a share of the take's typical sweep; 0 = off), got " + std::to_string(share));
   const double before = still_below_;
   still_below_ = share;
   if (kept() == 0) {

@@ -57,16 +57,16 @@ class TrainingSet {
   // most any text has. alpha 0 (the default) is one of each; 1 gives every text about the same share.
   void balance_texts(double alpha);
   // Samples with a segment that holds still are left out of every epoch: one whose most-moving
-  // joint sweeps (largest_joint_motion, motion/joint_track.h) less than `share` of the most any
-  // segment cut from the same take sweeps. Those are the frames before and after the action in its
-  // take (standing, then the bow), cut into windows that carry the action's text: they teach that
-  // the action need not happen. Relative to the take, because a style's whole gesture can be
-  // smaller than another style's standing sway (a feminine wave moves the hand 5-9 mm). 0 keeps
-  // every sample. BadInput when nothing would be left. Combines with balance_texts (which counts
-  // the samples kept).
+  // joint sweeps (largest_joint_motion, motion/joint_track.h) less than `share` of its take's
+  // typical sweep (the upper quartile over every segment cut from that take). Those are the frames before and after the
+  // action in its take (standing, then the bow), cut into windows that carry the action's text: they teach that the
+  // action need not happen. Relative to the take, because a style's whole gesture can be smaller than another style's
+  // standing sway (a feminine wave moves the hand 5-9 mm). 0 keeps every sample. BadInput when nothing would be left.
+  // Combines with balance_texts (which counts the samples kept).
   void leave_out_still(double share);
   int64_t left_out() const { return size() - kept(); }
-  // Per item: its stillest segment's sweep as a share of its take's largest (1: a take that never moves).
+  // Per item: its stillest segment's sweep as a share of its take's typical sweep, at most 1 (1: a
+  // take that never moves).
   double least_sweep_share(int64_t item) const { return items_[size_t(item)].least_sweep_share; }
   int64_t epoch_size() const { return int64_t(pool_.size()); }
   int dim() const { return dim_; }

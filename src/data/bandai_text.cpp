@@ -133,4 +133,10 @@ std::vector<std::string> bandai_texts(const std::string& content_label, const st
   return texts;
 }
 
+std::string action_of(const std::string& text) {
+  std::string a = text.substr(0, text.find(','));
+  while (!a.empty() && a.back() == ' ') a.pop_back();
+  return a;
+}
+
 }  // namespace pcmdm

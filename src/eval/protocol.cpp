@@ -5,6 +5,7 @@
 #include <random>
 #include <tuple>
 
+#include "data/bandai_text.h"  // action_of: per-action tables
 #include "eval/evaluator_training.h"
 #include "export/decoded_motion.h"
 #include "motion/features.h"
@@ -36,14 +37,6 @@ struct Collected {
   FootSkating skating;
   std::map<std::string, std::vector<double>> speed_by_action, body_motion_by_action, torso_motion_by_action;
 };
-
-// The action of a prompt, for the per-action root speed: its text up to the first comma
-// ("walk, elderly" -> "walk"; Bandai's canonical texts put the style after a comma).
-std::string action_of(const std::string& text) {
-  std::string a = text.substr(0, text.find(','));
-  while (!a.empty() && a.back() == ' ') a.pop_back();
-  return a;
-}
 
 uint64_t mix(uint64_t a, uint64_t b) {  // splitmix64 of a combination: stable stream seeds
   uint64_t z = a * 0x9E3779B97F4A7C15ull + b + 0x632BE59BD9B4E019ull;

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <map>
 
+#include "data/bandai_text.h"
 #include "motion/features.h"
 #include "motion/joint_track.h"
 #include "motion/mirror.h"
@@ -145,6 +146,16 @@ void TrainingSet::leave_out_still(double share) {
     fail_input("still_below", "leaves out every training sample");
   }
   build_pool();
+}
+
+std::map<std::string, std::pair<int64_t, int64_t>> TrainingSet::left_out_by_action() const {
+  std::map<std::string, std::pair<int64_t, int64_t>> out;
+  for (int64_t i = 0; i < size(); ++i) {
+    auto& [left, all] = out[action_of(items_[size_t(i)].segments[0].texts[0])];
+    left += !kept_item(i);
+    ++all;
+  }
+  return out;
 }
 
 int64_t TrainingSet::kept() const {

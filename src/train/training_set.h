@@ -6,6 +6,7 @@
 #include <torch/torch.h>
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -60,11 +61,13 @@ class TrainingSet {
   // joint sweeps (largest_joint_motion, motion/joint_track.h) less than `share` of its take's
   // typical sweep (the upper quartile over every segment cut from that take). Those are the frames before and after the
   // action in its take (standing, then the bow), cut into windows that carry the action's text: they teach that the
-  // action need not happen. Relative to the take, because a style's whole gesture can be smaller than another style's
-  // standing sway (a feminine wave moves the hand 5-9 mm). 0 keeps every sample. BadInput when nothing would be left.
+  // action need not happen. Relative to the take, so that a style whose whole gesture is small is not
+  // read as standing. 0 keeps every sample. BadInput when nothing would be left.
   // Combines with balance_texts (which counts the samples kept).
   void leave_out_still(double share);
   int64_t left_out() const { return size() - kept(); }
+  // Per action (action_of the first segment's canonical text): {left out, samples}.
+  std::map<std::string, std::pair<int64_t, int64_t>> left_out_by_action() const;
   // Per item: its stillest segment's sweep as a share of its take's typical sweep, at most 1 (1: a
   // take that never moves).
   double least_sweep_share(int64_t item) const { return items_[size_t(item)].least_sweep_share; }

@@ -88,6 +88,10 @@ TEST(TrainingSet, HeldPosesUnderAnActionsTextAreLeftOutWhenAsked) {
   set.leave_out_still(0.2);
   EXPECT_EQ(set.left_out(), 2);
   EXPECT_EQ(set.epoch_size(), 6);
+  const auto by_action = set.left_out_by_action();  // the synthetic texts have no style: each is its action
+  ASSERT_EQ(by_action.size(), 2u);
+  EXPECT_EQ(by_action.at("move forward"), std::make_pair(int64_t(2), int64_t(4)));
+  EXPECT_EQ(by_action.at("move left"), std::make_pair(int64_t(0), int64_t(4)));
   for (int k = 0; k < 3 * 6; ++k) EXPECT_TRUE(set.item_at(k) != 1 && set.item_at(k) != 2) << k;
   set.balance_texts(1.0);  // the balance counts the samples kept: take 0's text 2, take 1's 4
   EXPECT_EQ(set.epoch_size(), 2 * 2 + 4);

@@ -213,12 +213,12 @@ void run_train(const TrainArgs& a) {
                   "its take's typical (upper-quartile) sweep",
                   static_cast<long long>(set.left_out()), static_cast<long long>(set.size()), config.train.still_below);
     say(line);
-    std::string by_action = "  by action (left out / samples):";
+    std::string by_action;
     for (const auto& [action, counts] : set.left_out_by_action())
       if (counts.first > 0)
-        by_action += " " + action + " " + std::to_string(counts.first) + "/" + std::to_string(counts.second) + ";";
-    by_action.pop_back();
-    say(by_action);
+        by_action += (by_action.empty() ? " " : "; ") + action + " " + std::to_string(counts.first) + "/" +
+                     std::to_string(counts.second);
+    if (!by_action.empty()) say("  by action (left out / samples):" + by_action);
   }
   say("pcmdm train: " + describe(config) + "; " + std::to_string(config.train.steps) + " steps on " +
       (device.is_cuda() ? "cuda" : "cpu (" + threads + ")") +

@@ -170,6 +170,11 @@ std::string describe(const RunConfig& c) {
     std::snprintf(extra, sizeof extra, ", held poses left out (below %g)", t.still_below);
     out += extra;
   }
+  if (!t.one_shot_actions.empty()) {
+    out += ", one-shot actions cut " + std::to_string(t.one_shot_lead) + " frames before their peak (";
+    for (size_t i = 0; i < t.one_shot_actions.size(); ++i) out += (i ? ", " : "") + t.one_shot_actions[i];
+    out += ")";
+  }
   if (t.freeze_trained) out += ", only the branch trains (the rest frozen)";
   return out + (t.mirror ? ", mirror images" : "");
 }
@@ -205,14 +210,24 @@ void run_train(const TrainArgs& a) {
     }
   } else
     trainer->start();
-  if (config.train.still_below > 0) {
+  if (config.train.still_below > 0 || !config.train.one_shot_actions.empty()) {
     const TrainingSet& set = trainer->training_set();
-    char line[200];
-    std::snprintf(line, sizeof line,
-                  "held poses left out: %lld of %lld training samples have a segment sweeping less than %g of "
-                  "its take's typical (upper-quartile) sweep",
-                  static_cast<long long>(set.left_out()), static_cast<long long>(set.size()), config.train.still_below);
-    say(line);
+    std::string why;
+    char part[160];
+    if (config.train.still_below > 0) {
+      std::snprintf(part, sizeof part, "a segment sweeping less than %g of its take's typical (upper-quartile) sweep",
+                    config.train.still_below);
+      why += part;
+    }
+    if (!config.train.one_shot_actions.empty()) {
+      std::string actions;
+      for (const std::string& a : config.train.one_shot_actions) actions += (actions.empty() ? "" : ", ") + a;
+      std::snprintf(part, sizeof part, "%sno whole %s to cut %d frames before its peak", why.empty() ? "" : "; or ",
+                    actions.c_str(), config.train.one_shot_lead);
+      why += part;
+    }
+    say("left out: " + std::to_string(set.left_out()) + " of " + std::to_string(set.size()) + " training samples (" +
+        why + ")");
     std::string by_action;
     for (const auto& [action, counts] : set.left_out_by_action())
       if (counts.first > 0)

@@ -62,4 +62,27 @@ double largest_joint_motion(const JointTrack& track, int first, int count) {
   return most;
 }
 
+int settled_peak_frame(const JointTrack& track, int first, int count, double min_depth, double settle) {
+  auto apart = [&](int t, int u) {  // the largest distance between two frames' root-relative joints
+    double most = 0;
+    for (int j = 1; j < track.n_joints; ++j) {
+      double d2 = 0;
+      for (int k = 0; k < 3; ++k) {
+        const double a = track.at(t, j)[k] - track.at(t, 0)[k], b = track.at(u, j)[k] - track.at(u, 0)[k];
+        d2 += (a - b) * (a - b);
+      }
+      most = std::max(most, std::sqrt(d2));
+    }
+    return most;
+  };
+  if (count < 3) return -1;
+  const int last = first + count - 1;
+  int peak = 0;
+  double depth = 0;
+  for (int t = 0; t < count; ++t)
+    if (const double d = std::min(apart(first + t, first), apart(first + t, last)); d > depth) depth = d, peak = t;
+  if (depth < min_depth || apart(first, last) > settle * depth) return -1;
+  return peak;
+}
+
 }  // namespace pcmdm

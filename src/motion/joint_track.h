@@ -35,5 +35,14 @@ double joint_motion(const JointTrack& track, int first, int count, int joint);
 // that waves on a still body scores its own sweep, not a twentieth of it; a held pose scores the
 // sway of standing (about a centimetre).
 double largest_joint_motion(const JointTrack& track, int first, int count);
+// An action done once inside [first, first + count) (a bow: stand, bend, stand): the frame, counted
+// from `first`, that is farthest from both ends: the largest, over frames, of the smaller of its
+// distances to the first and to the last frame's pose (a pose's distance: the largest over the
+// non-root joints of the distance between their root-relative positions). -1 unless that depth is
+// at least `min_depth` m and the two ends are less than `settle` of it apart: a span that starts or
+// ends mid-action, or holds still, has no settled peak. 0.85, measured on Bandai's 30 training pairs
+// of "bow": those holding a whole bow have ends 0.06-0.84 of their depth apart (a real bow seldom
+// ends in the very pose it started from), those cut mid-bow 1.09-1.7.
+int settled_peak_frame(const JointTrack& track, int first, int count, double min_depth = 0.05, double settle = 0.85);
 
 }  // namespace pcmdm

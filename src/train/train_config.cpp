@@ -64,6 +64,10 @@ nlohmann::json TrainOptions::to_json() const {
   if (std_floor > 0) j["std_floor"] = std_floor;        // absent = the data set's std, as in older runs
   if (freeze_trained) j["freeze_trained"] = true;       // absent = every weight trains, as in older runs
   if (still_below > 0) j["still_below"] = still_below;  // absent = every sample, as in older runs
+  if (!one_shot_actions.empty()) {                      // absent = every pair as prepared
+    j["one_shot_actions"] = one_shot_actions;
+    j["one_shot_lead"] = one_shot_lead;
+  }
   return j;
 }
 
@@ -97,6 +101,13 @@ bool json_bool(const nlohmann::json& v, const std::string& where, const std::str
 std::string json_string(const nlohmann::json& v, const std::string& where, const std::string& key) {
   check_input(v.is_string(), where, "\"" + key + "\" must be a string, got " + v.dump());
   return v.get<std::string>();
+}
+
+std::vector<std::string> json_strings(const nlohmann::json& v, const std::string& where, const std::string& key) {
+  check_input(v.is_array(), where, "\"" + key + "\" must be a list of strings, got " + v.dump());
+  std::vector<std::string> out;
+  for (const auto& e : v) out.push_back(json_string(e, where, key));
+  return out;
 }
 
 }  // namespace
@@ -162,6 +173,10 @@ TrainOptions TrainOptions::from_json(const nlohmann::json& j, const std::string&
       o.freeze_trained = json_bool(v, where, key);
     else if (key == "still_below")
       o.still_below = json_number(v, where, key);
+    else if (key == "one_shot_actions")
+      o.one_shot_actions = json_strings(v, where, key);
+    else if (key == "one_shot_lead")
+      o.one_shot_lead = int(json_int(v, where, key));
     else if (key == "val_every")
       o.val_every = json_int(v, where, key);
     else
@@ -198,6 +213,9 @@ void TrainOptions::validate(const std::string& where) const {
               "balance_texts must be in [0, 1] (0 = off)");
   check_input(std::isfinite(still_below) && still_below >= 0 && still_below < 1, where,
               "still_below must be in [0, 1), a share of the take's typical sweep (0 = off)");
+  check_input(one_shot_lead >= 1 && one_shot_lead <= 1000, where, "one_shot_lead must be 1..1000 frames");
+  for (const std::string& a : one_shot_actions)
+    check_input(!a.empty(), where, "one_shot_actions holds an empty action name");
   check_input(val_every >= 0, where, "val_every must be >= 0 (0 = off)");
   check_input(std::isfinite(std_floor) && std_floor >= 0 && std_floor <= 10, where,
               "std_floor must be in [0, 10] (0 = the data set's std)");
@@ -267,11 +285,12 @@ std::string resume_conflict(const RunConfig& stored, const RunConfig& resumed) {
   nlohmann::json a = stored.train.to_json(), b = resumed.train.to_json();
   // The schedule, the loss's weights, the text balance, the mirror images, the held poses left out
   // and which weights train may change: none shapes the checkpoint's state, and the data order is a
-  // function of (seed, step, balance, mirror, still_below), so a resumed run with new values is an exact fine-tuning
-  // branch of the stored one.
-  for (const char* free_key : {"steps", "save_every", "keep_checkpoints", "val_every", "warmup_steps", "lr_schedule",
-                               "lr_decay_steps", "min_lr", "min_snr_gamma", "lambda_pos", "lambda_vel", "lambda_fc",
-                               "balance_texts", "mirror", "freeze_trained", "still_below"}) {
+  // function of (seed, step, balance, mirror, still_below, one-shot cuts), so a resumed run with new values is an exact
+  // fine-tuning branch of the stored one.
+  for (const char* free_key :
+       {"steps", "save_every", "keep_checkpoints", "val_every", "warmup_steps", "lr_schedule", "lr_decay_steps",
+        "min_lr", "min_snr_gamma", "lambda_pos", "lambda_vel", "lambda_fc", "balance_texts", "mirror", "freeze_trained",
+        "still_below", "one_shot_actions", "one_shot_lead"}) {
     a.erase(free_key);
     b.erase(free_key);
   }

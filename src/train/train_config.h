@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "model/denoiser.h"
 #include "text/builtin_text_encoder.h"
@@ -56,6 +57,11 @@ struct TrainOptions {
   // before and after a bow, cut into windows with the bow's text; TrainingSet::leave_out_still).
   // 0 = every sample.
   double still_below = 0.0;
+  // Pairs of these actions (action_of their text: "bow") are cut again so that the action's settled
+  // peak falls one_shot_lead frames into segment 2, and left out when they hold no whole action
+  // (TrainingSet::align_one_shot). Empty = every pair as prepared.
+  std::vector<std::string> one_shot_actions;
+  int one_shot_lead = 15;
   // > 0: the features are normalised with max(std, std_floor) per feature instead of the data set's
   // std, so the near-constant components of the hinge joints' rotations (std down to 3e-5) do not
   // become values of 100+ standard deviations (docs/QUALITY.md "Session 16"). The model is saved

@@ -139,6 +139,8 @@ Trainer::Trainer(const Dataset& dataset, RunConfig config, std::string run_dir, 
       rng_(config_.train.seed) {
   training_set_.balance_texts(config_.train.balance_texts);
   training_set_.leave_out_still(config_.train.still_below);
+  training_set_.align_one_shot({config_.train.one_shot_actions.begin(), config_.train.one_shot_actions.end()},
+                               config_.train.one_shot_lead);
   check_input(config_.denoiser.feature_dim == dataset.dim, "training config",
               "feature_dim does not match the data (" + std::to_string(dataset.dim) + ")");
   check_input(config_.train.samples == SampleSource::Clips ||

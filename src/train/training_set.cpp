@@ -27,20 +27,26 @@ TrainBatch TrainBatch::to(torch::Device device) const {
 }
 
 namespace {
-// What each segment's most-moving joint sweeps (largest_joint_motion, m), from the sample's raw
-// (unnormalised) features.
-std::vector<double> segment_sweeps(const Dataset& dataset, const Sample& sample) {
+// What the sample's raw (unnormalised) features show of its motion: each segment's largest joint
+// sweep (largest_joint_motion, m) and the settled peak of the whole sample (settled_peak_frame).
+struct SampleShape {
+  std::vector<double> sweeps;
+  int peak = -1;
+};
+
+SampleShape sample_shape(const Dataset& dataset, const Sample& sample) {
   Features f;
   f.dim = dataset.dim;
   f.n_frames = sample.n_frames();
   f.values.assign(sample.features.begin(), sample.features.end());
   const JointTrack track = joint_track(dataset.skeleton, features_to_motion(dataset.skeleton, f, dataset.fps));
-  std::vector<double> out;
+  SampleShape out;
   int first = 0;
   for (const Segment& seg : sample.segments) {
-    out.push_back(largest_joint_motion(track, first, seg.n_frames));
+    out.sweeps.push_back(largest_joint_motion(track, first, seg.n_frames));
     first += seg.n_frames;
   }
+  out.peak = settled_peak_frame(track, 0, f.n_frames);
   return out;
 }
 
@@ -48,11 +54,12 @@ std::vector<double> segment_sweeps(const Dataset& dataset, const Sample& sample)
 // quartile of the sweeps of every segment cut from the same take (its source) among `samples`; 1
 // for a take that never moves. A quartile, not the largest: a take whose gesture is small can hold
 // one large move (stepping into place), and a maximum would call all its gestures still.
-std::vector<double> least_sweep_shares(const Dataset& dataset, const std::vector<const Sample*>& samples) {
+std::vector<double> least_sweep_shares(const std::vector<const Sample*>& samples,
+                                       const std::vector<SampleShape>& shapes) {
   std::vector<double> least(samples.size());
   std::map<std::string, std::vector<double>> take_sweeps;
   for (size_t i = 0; i < samples.size(); ++i) {
-    const std::vector<double> sweeps = segment_sweeps(dataset, *samples[i]);
+    const std::vector<double>& sweeps = shapes[i].sweeps;
     least[i] = *std::min_element(sweeps.begin(), sweeps.end());
     std::vector<double>& all = take_sweeps[samples[i]->source];
     all.insert(all.end(), sweeps.begin(), sweeps.end());
@@ -73,7 +80,7 @@ std::vector<double> least_sweep_shares(const Dataset& dataset, const std::vector
 
 TrainingSet::TrainingSet(const Dataset& dataset, SampleSource source, uint64_t seed, Split split, bool mirror,
                          const std::vector<float>& std)
-    : dim_(dataset.dim), seed_(seed) {
+    : dim_(dataset.dim), min_len_(dataset.min_len), max_len_(dataset.max_len), seed_(seed) {
   check_input(dataset.dim > 0 && int(dataset.mean.size()) == dataset.dim && int(dataset.std.size()) == dataset.dim,
               "dataset " + dataset.name,
               "has no normalisation statistics for its " + std::to_string(dataset.dim) + " feature dimensions");
@@ -84,8 +91,13 @@ TrainingSet::TrainingSet(const Dataset& dataset, SampleSource source, uint64_t s
   };
   if (source != SampleSource::Pairs) take(dataset.clips);
   if (source != SampleSource::Clips) take(dataset.pairs);
-  const std::vector<double> shares = least_sweep_shares(dataset, chosen);
-  for (size_t i = 0; i < chosen.size(); ++i) items_.push_back({chosen[i]->features, chosen[i]->segments, shares[i]});
+  std::vector<SampleShape> shapes;
+  for (const Sample* s : chosen) shapes.push_back(sample_shape(dataset, *s));
+  const std::vector<double> shares = least_sweep_shares(chosen, shapes);
+  for (size_t i = 0; i < chosen.size(); ++i) {
+    items_.push_back({chosen[i]->features, chosen[i]->segments, shares[i], shapes[i].peak});
+    items_.back().cut = items_.back().segments[0].n_frames;
+  }
   if (mirror && !chosen.empty()) add_mirror_images(dataset);
   check_input(std.empty() || int(std.size()) == dim_, "dataset " + dataset.name,
               "the normalisation's std has " + std::to_string(std.size()) + " values for " + std::to_string(dim_) +
@@ -124,6 +136,8 @@ void TrainingSet::add_mirror_images(const Dataset& dataset) {
       mirror_frame(mirror, &items_[i].features[row], &image.features[row]);
     image.segments = items_[i].segments;
     image.least_sweep_share = items_[i].least_sweep_share;
+    image.peak = items_[i].peak;
+    image.cut = items_[i].cut;
     for (Segment& seg : image.segments)
       for (std::string& text : seg.texts) text = mirror_text(text);
     items_.push_back(std::move(image));
@@ -145,6 +159,41 @@ void TrainingSet::leave_out_still(double share) {
     still_below_ = before;
     fail_input("still_below", "leaves out every training sample");
   }
+  build_pool();
+}
+
+void TrainingSet::align_one_shot(const std::set<std::string>& actions, int lead) {
+  check_input(lead >= 1, "one_shot_lead", "must be at least 1 frame, got " + std::to_string(lead));
+  std::map<std::string, int64_t> found;
+  for (const Item& item : items_) ++found[action_of(item.segments[0].texts[0])];
+  for (const std::string& a : actions)
+    check_input(found.count(a) > 0, "one_shot_actions",
+                "no training sample is of the action \"" + a + "\" (an action is a text up to its first comma)");
+  // The cut each pair gets: its peak `lead` frames into segment 2 when both segments keep
+  // min_len..max_len frames; -1 leaves it out. Pairs of other actions keep their own cut.
+  std::vector<int> cuts(items_.size());
+  for (size_t i = 0; i < items_.size(); ++i) {
+    const Item& item = items_[i];
+    cuts[i] = item.cut;
+    if (item.segments.size() != 2 || actions.count(action_of(item.segments[0].texts[0])) == 0) continue;
+    const int total = item.segments[0].n_frames + item.segments[1].n_frames, n1 = item.peak - lead;
+    const bool fits =
+        item.peak >= 0 && n1 >= min_len_ && n1 <= max_len_ && total - n1 >= min_len_ && total - n1 <= max_len_;
+    cuts[i] = fits ? n1 : -1;
+  }
+  int64_t kept_after = 0;
+  for (size_t i = 0; i < items_.size(); ++i) kept_after += cuts[i] >= 0 && items_[i].least_sweep_share >= still_below_;
+  if (kept_after == 0) fail_input("one_shot_actions", "leaves out every training sample");
+  for (size_t i = 0; i < items_.size(); ++i) {
+    Item& item = items_[i];
+    item.unaligned = cuts[i] < 0;
+    if (item.unaligned || item.segments.size() != 2) continue;
+    const int total = item.segments[0].n_frames + item.segments[1].n_frames;
+    item.segments[0].n_frames = cuts[i];
+    item.segments[1].n_frames = total - cuts[i];
+  }
+  for (const Item& item : items_)
+    for (const Segment& seg : item.segments) min_segment_frames_ = std::min(min_segment_frames_, seg.n_frames);
   build_pool();
 }
 

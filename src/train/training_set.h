@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -65,6 +66,15 @@ class TrainingSet {
   // read as standing. 0 keeps every sample. BadInput when nothing would be left.
   // Combines with balance_texts (which counts the samples kept).
   void leave_out_still(double share);
+  // Pairs of the given actions (action_of their first text, e.g. "bow") are cut again inside their
+  // own frames so that the action's settled peak (settled_peak_frame, motion/joint_track.h) falls
+  // `lead` frames into segment 2; pairs without one (starting or ending mid-action), or whose
+  // segments would leave min_len..max_len, are left out. Cut anywhere in a take, a bow falls at any
+  // time of its segment, and a network that returns the mean over when it happens holds a lean;
+  // aligned, the mean is a bow. Other pairs and clips keep their cut. Empty: every pair its own cut
+  // again. still_below judges the cut as prepared. BadInput for an action no sample has, lead < 1,
+  // or nothing left.
+  void align_one_shot(const std::set<std::string>& actions, int lead);
   int64_t left_out() const { return size() - kept(); }
   // Per action (action_of the first segment's canonical text): {left out, samples}.
   std::map<std::string, std::pair<int64_t, int64_t>> left_out_by_action() const;
@@ -93,9 +103,13 @@ class TrainingSet {
     std::vector<float> features;  // normalised, sum(n_frames) x dim
     std::vector<Segment> segments;
     double least_sweep_share = 1;  // see least_sweep_share() (a mirror image: its original's)
+    int peak = -1;                 // the sample's settled peak frame, -1 none (align_one_shot)
+    int cut = 0;                   // segment 1's frames as prepared
+    bool unaligned = false;        // left out by align_one_shot
   };
   std::vector<Item> items_;
   int dim_ = 0;
+  int min_len_ = 0, max_len_ = 0;
   int min_segment_frames_ = 0;
   uint64_t seed_ = 0;
   int64_t cached_epoch_ = -1;
@@ -104,7 +118,9 @@ class TrainingSet {
   std::vector<int64_t> order_;
 
   void add_mirror_images(const Dataset& dataset);
-  bool kept_item(int64_t i) const { return items_[size_t(i)].least_sweep_share >= still_below_; }
+  bool kept_item(int64_t i) const {
+    return items_[size_t(i)].least_sweep_share >= still_below_ && !items_[size_t(i)].unaligned;
+  }
   int64_t kept() const;
   void build_pool();
   SegmentBatch pad(const std::vector<const Item*>& rows, const std::vector<size_t>& phrasings, int segment) const;

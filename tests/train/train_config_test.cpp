@@ -66,6 +66,8 @@ TEST(TrainConfig, ASectionOverridesOnlyTheKeysItNames) {
   reweighted.train.mirror = true;
   reweighted.train.freeze_trained = true;
   reweighted.train.still_below = 0.2;
+  reweighted.train.one_shot_actions = {"bow"};
+  reweighted.train.one_shot_lead = 12;
   EXPECT_EQ(resume_conflict(stored, reweighted), "");
   RunConfig skipped = stored;  // and so is the denoiser's input skip (same weights, new x0_hat)
   skipped.denoiser.input_skip = true;
@@ -135,6 +137,21 @@ TEST(TrainConfig, ASectionOverridesOnlyTheKeysItNames) {
     bad = stored.train.to_json();
     bad["still_below"] = v;
     EXPECT_THROW(TrainOptions::from_json(bad, "t"), Error) << v.dump();
+  }
+  const TrainOptions one_shot = TrainOptions::from_json(reweighted.train.to_json(), "t");
+  EXPECT_EQ(one_shot.one_shot_actions, std::vector<std::string>{"bow"});
+  EXPECT_EQ(one_shot.one_shot_lead, 12);
+  EXPECT_FALSE(stored.train.to_json().contains("one_shot_actions"));  // written only when on
+  EXPECT_FALSE(stored.train.to_json().contains("one_shot_lead"));
+  for (const auto& [key, v] :
+       std::vector<std::pair<std::string, nlohmann::json>>{{"one_shot_actions", "bow"},
+                                                           {"one_shot_actions", nlohmann::json::array({"bow", 3})},
+                                                           {"one_shot_actions", nlohmann::json::array({""})},
+                                                           {"one_shot_lead", 0},
+                                                           {"one_shot_lead", 2.5}}) {
+    bad = reweighted.train.to_json();
+    bad[key] = v;
+    EXPECT_THROW(TrainOptions::from_json(bad, "t"), Error) << key << " " << v.dump();
   }
   RunConfig wider = stored;  // where a shape change is not
   wider.denoiser.ff_dim *= 2;

@@ -5,6 +5,11 @@
 #include <algorithm>
 #include <set>
 
+#include <cmath>
+
+#include "data/windows.h"
+#include "motion/features.h"
+#include "motion/rotation.h"
 #include "train_test_data.h"
 #include "util/error.h"
 
@@ -107,6 +112,74 @@ TEST(TrainingSet, HeldPosesUnderAnActionsTextAreLeftOutWhenAsked) {
   TrainingSet none(half_still, SampleSource::Pairs, 11);
   EXPECT_THROW(none.leave_out_still(0.5), Error);
   EXPECT_EQ(none.epoch_size(), 2);  // a refused threshold changes nothing
+}
+
+// A pair of `n1` + `n2` frames on the synthetic two-joint skeleton whose body bends forward and
+// back once (the root pitches by up to 0.6 rad, a bell around frame `peak`); it ends bent when
+// the peak is at the last frame.
+Sample bending_pair(const Dataset& data, const std::string& text, int n1, int n2, int peak) {
+  Motion m;
+  m.fps = data.fps;
+  m.resize(n1 + n2, 2);
+  for (int t = 0; t < m.n_frames; ++t) {
+    const double bend = 0.6 * std::exp(-0.5 * std::pow((t - peak) / 6.0, 2));
+    m.rotation(t, 0) = axis_rotation(0, bend);
+    m.rotation(t, 1) = identity3();
+    m.root_positions[size_t(t)] = {0, 1, 0};
+  }
+  return make_sample(data.skeleton, m, 0, {{n1, {text}}, {n2, {text}}}, data.feature_options, "take-" + text,
+                     Split::Train);
+}
+
+TEST(TrainingSet, OneShotActionsAreCutAtTheirPeakAndPairsWithoutAWholeOneLeftOut) {
+  Dataset data = synthetic_dataset(1, 1);
+  data.max_len = 90;
+  data.pairs = {bending_pair(data, "bow", 40, 40, 50),   // stand, bend at 50, stand
+                bending_pair(data, "bow", 30, 30, 59),   // still bent at the end: no whole bow
+                bending_pair(data, "bow", 20, 25, 30),   // a whole bow too early to cut 20 frames before
+                bending_pair(data, "nod", 40, 40, 50)};  // another action keeps its cut
+  data.clips.clear();
+  compute_normalisation(data);
+  TrainingSet set(data, SampleSource::Pairs, 11), never(data, SampleSource::Pairs, 11);
+  set.align_one_shot({}, 20);  // off: the cuts and the order of a set never asked
+  for (int k = 0; k < 12; ++k) EXPECT_EQ(set.item_at(k), never.item_at(k));
+
+  set.align_one_shot({"bow"}, 20);
+  EXPECT_EQ(set.left_out(), 2);
+  EXPECT_EQ(set.left_out_by_action().at("bow"), std::make_pair(int64_t(2), int64_t(3)));
+  EXPECT_EQ(set.epoch_size(), 2);
+  TrainRng rng(0);
+  for (int step = 0; step < 6; ++step) {
+    const BatchPlan plan = set.plan(step, 1, rng);
+    const TrainBatch b = set.materialise(plan, 0, 1);
+    const bool bow = b.first.texts[0] == "bow";
+    ASSERT_TRUE(bow || b.first.texts[0] == "nod");
+    EXPECT_EQ(b.first.lengths[0].item<int64_t>(), bow ? 30 : 40);  // the peak at frame 50 - 20
+    EXPECT_EQ(b.second.lengths[0].item<int64_t>(), bow ? 50 : 40);
+    // Segment 2 starts at frame 30 of the same features (normalised), not at the prepared cut.
+    const Sample& source = data.pairs[bow ? 0 : 3];
+    const int n1 = bow ? 30 : 40;
+    for (int d : {0, 3, 9})
+      EXPECT_NEAR(b.second.x0[0][0][d].item<float>(),
+                  (source.frame(n1, data.dim)[d] - data.mean[size_t(d)]) / data.std[size_t(d)], 1e-5);
+  }
+  EXPECT_EQ(set.min_segment_frames(), 20);
+
+  EXPECT_THROW(set.align_one_shot({"bow"}, 0), Error);
+  EXPECT_THROW(set.align_one_shot({"wave"}, 20), Error);  // no such action
+  set.align_one_shot({"bow"}, 45);                        // segment 1 would keep 5 frames: every bow out, the nod stays
+  EXPECT_EQ(set.left_out(), 3);
+  EXPECT_EQ(set.epoch_size(), 1);
+  set.align_one_shot({}, 20);  // all back with their own cuts
+  EXPECT_EQ(set.left_out(), 0);
+  EXPECT_EQ(set.epoch_size(), 4);
+  for (int k = 0; k < 12; ++k) EXPECT_EQ(set.item_at(k), never.item_at(k));
+
+  data.pairs = {data.pairs[1]};  // only a bow that never ends: nothing would be left
+  compute_normalisation(data);
+  TrainingSet none(data, SampleSource::Pairs, 11);
+  EXPECT_THROW(none.align_one_shot({"bow"}, 20), Error);
+  EXPECT_EQ(none.epoch_size(), 1);  // a refused option changes nothing
 }
 
 TEST(TrainingSet, BatchesArePaddedNormalisedSegmentsWithMasks) {

@@ -181,12 +181,14 @@ void TrainingSet::align_one_shot(const std::set<std::string>& actions, int lead)
         item.peak >= 0 && n1 >= min_len_ && n1 <= max_len_ && total - n1 >= min_len_ && total - n1 <= max_len_;
     cuts[i] = fits ? n1 : -1;
   }
-  int64_t kept_after = 0;
-  for (size_t i = 0; i < items_.size(); ++i) kept_after += cuts[i] >= 0 && items_[i].least_sweep_share >= still_below_;
-  if (kept_after == 0) fail_input("one_shot_actions", "leaves out every training sample");
+  std::vector<bool> before(items_.size());
+  for (size_t i = 0; i < items_.size(); ++i) before[i] = items_[i].unaligned, items_[i].unaligned = cuts[i] < 0;
+  if (kept() == 0) {
+    for (size_t i = 0; i < items_.size(); ++i) items_[i].unaligned = before[i];
+    fail_input("one_shot_actions", "leaves out every training sample");
+  }
   for (size_t i = 0; i < items_.size(); ++i) {
     Item& item = items_[i];
-    item.unaligned = cuts[i] < 0;
     if (item.unaligned || item.segments.size() != 2) continue;
     const int total = item.segments[0].n_frames + item.segments[1].n_frames;
     item.segments[0].n_frames = cuts[i];

@@ -3,9 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <set>
-
 #include <cmath>
+#include <set>
 
 #include "data/windows.h"
 #include "motion/features.h"

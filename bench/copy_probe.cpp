@@ -7,8 +7,11 @@
 // First it prints how far the normalised training features reach: the six features with the largest
 // |x| (and their std), the root's and the rotations' deviations, and the spread of a row's mean x^2.
 //
-//   pcmdm_copy_probe --data FILE.pcd [--t 10] [--steps 600] [--latent 128] [--layers 4] [--ff 512]
-//                    [--dropout 0.1] [--lr 4e-4] [--batch 32] [--seed 1] [--std-floor 0]
+// With --t-max above --t, training draws each row's t uniformly from t..t-max (the full objective's
+// mixture of noise levels when t-max is 999) while the held-out error is still read at t alone.
+//
+//   pcmdm_copy_probe --data FILE.pcd [--t 10] [--t-max T] [--steps 600] [--latent 128] [--layers 4] [--ff 512]
+//                    [--pre-ln 0] (pre_ln) [--dropout 0.1] [--lr 4e-4] [--batch 32] [--seed 1] [--std-floor 0]
 //                    [--filter 0] (learned_filter_taps) [--correction 0] (correction_net_width)
 //                    [--correction-sd 0.22] [--correction-frames 5]
 #include <torch/torch.h>
@@ -38,7 +41,9 @@ int main(int argc, char** argv) {
     const int batch_size = probe_number(argc, argv, "--batch", 32);
     const double lr = probe_number(argc, argv, "--lr", 4e-4);
     const uint64_t seed = probe_number(argc, argv, "--seed", 1);
+    const int64_t level_max = probe_number(argc, argv, "--t-max", double(level));
     check_input(level >= 0 && level < 1000, "--t", "must be in 0..999");
+    check_input(level_max >= level && level_max < 1000, "--t-max", "must be in t..999");
     check_input(steps > 0 && batch_size > 0 && lr > 0, "--steps, --batch, --lr", "must be positive");
     configure_cpu_threads();
 
@@ -86,6 +91,7 @@ int main(int argc, char** argv) {
     c.ff_dim = probe_number(argc, argv, "--ff", 512);
     c.num_heads = 4;
     c.dropout = probe_number(argc, argv, "--dropout", 0.1);
+    c.pre_ln = probe_number(argc, argv, "--pre-ln", 0) != 0;
     c.past_frames = 0;
     c.text_dim = 8;
     c.learned_filter_taps = probe_number(argc, argv, "--filter", 0);
@@ -114,7 +120,10 @@ int main(int argc, char** argv) {
     for (int step = 0; step < steps; ++step) {
       net->train();
       const SegmentBatch b = train.batch(step, batch_size, rng).first;
-      const torch::Tensor t = torch::full({b.rows()}, level, torch::kInt64);
+      std::vector<int64_t> levels;
+      for (int64_t i = 0; i < b.rows(); ++i)  // no draw at a fixed t, so its data order stays session 16's
+        levels.push_back(level_max == level ? level : level + int64_t(rng.below(uint64_t(level_max - level + 1))));
+      const torch::Tensor t = torch::tensor(levels, torch::kInt64);
       const torch::Tensor x_t = diffusion.q_sample(b.x0, t, torch::randn_like(b.x0));
       const torch::Tensor loss =
           masked_mse(net->forward(x_t, t, torch::zeros({b.rows(), c.text_dim}), {}, {}, b.mask), b.x0, b.mask);

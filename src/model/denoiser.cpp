@@ -95,13 +95,18 @@ DenoiserImpl::DenoiserImpl(const DenoiserConfig& config) : config_(config) {
                                                                       config_.correction_net_frames, d));
   positions_ = register_buffer("positions", sinusoidal(torch::arange(config_.num_slots(), torch::kFloat32), d));
   dropout_ = register_module("dropout", nn::Dropout(config_.dropout));
+  if (config_.pre_ln)
+    pre_ln_encoder_ = register_module(
+        "pre_ln_encoder", PreLnEncoder(d, config_.num_heads, config_.ff_dim, config_.dropout, config_.num_layers));
   // Post-LN (MDM's and the authors' layer; LibTorch's C++ layer has no norm_first option).
-  const nn::TransformerEncoderLayer layer(nn::TransformerEncoderLayerOptions(d, config_.num_heads)
-                                              .dim_feedforward(config_.ff_dim)
-                                              .dropout(config_.dropout)
-                                              .activation(torch::kGELU));
-  encoder_ =
-      register_module("encoder", nn::TransformerEncoder(nn::TransformerEncoderOptions(layer, config_.num_layers)));
+  else {
+    const nn::TransformerEncoderLayer layer(nn::TransformerEncoderLayerOptions(d, config_.num_heads)
+                                                .dim_feedforward(config_.ff_dim)
+                                                .dropout(config_.dropout)
+                                                .activation(torch::kGELU));
+    encoder_ =
+        register_module("encoder", nn::TransformerEncoder(nn::TransformerEncoderOptions(layer, config_.num_layers)));
+  }
   output_proj_ = register_module("output_proj", nn::Linear(d, config_.feature_dim));
   const Schedule schedule = config_.any_skip() || config_.learned_filter_taps > 0 || config_.correction_net_width > 0
                                 ? make_schedule(cosine_betas(DenoiserConfig::kSkipTimesteps))
@@ -237,7 +242,9 @@ torch::Tensor DenoiserImpl::forward(const torch::Tensor& x_t, const torch::Tenso
   slots.push_back(positions_.slice(0, first_frame_slot, first_frame_slot + frames));
 
   const torch::Tensor seq = dropout_->forward(torch::cat(tokens, 1) + torch::cat(slots, 0).unsqueeze(0));
-  const torch::Tensor out = encoder_->forward(seq.transpose(0, 1), {}, torch::cat(ignore, 1));  // [S, B, d]
+  const torch::Tensor out = config_.pre_ln
+                                ? pre_ln_encoder_->forward(seq.transpose(0, 1), torch::cat(ignore, 1))
+                                : encoder_->forward(seq.transpose(0, 1), {}, torch::cat(ignore, 1));  // [S, B, d]
   const torch::Tensor f = output_proj_->forward(out.slice(0, out.size(0) - frames).transpose(0, 1));
   if (config_.learned_filter_taps > 0) {
     const torch::Tensor k =

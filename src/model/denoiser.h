@@ -12,6 +12,7 @@
 #include <string>
 
 #include "model/correction_net.h"
+#include "model/pre_ln_encoder.h"
 
 namespace pcmdm {
 
@@ -54,6 +55,11 @@ struct DenoiserConfig {
   // steps (not in metres), and not the use of x_t at low noise that the shipped network lacks
   // (docs/QUALITY.md, "Session 16"). Off by default (the paper's network).
   bool time_film = false;
+  // A pre-LN stack instead of the paper's post-LN one (model/pre_ln_encoder.h): a residual stream
+  // that no norm rescales carries W_in x_t to the output projection, so copying x_t at low noise is
+  // one linear map. Tested with the copy probe (docs/QUALITY.md, "Session 22"). Another parameter
+  // layout, so a run cannot switch it at a resume. Off by default (the paper's network).
+  bool pre_ln = false;
   // > 0: a learned Wiener filter over frames corrects the network from what x_t still holds,
   // x0_hat = F + k_z * (x_t - sqrt(abar_t) F), with k_z [D, taps] = W_filter z_t one short FIR
   // filter per feature, chosen by the condition token z_t (noise level and text), W_filter zero at
@@ -146,6 +152,7 @@ class DenoiserImpl : public torch::nn::Module {
   torch::Tensor correction_table_;  // [kSkipTimesteps, 3]: sqrt(abar_t), c_in, sd sqrt(c_t), kept like skip_table_
   torch::nn::Dropout dropout_{nullptr};
   torch::nn::TransformerEncoder encoder_{nullptr};
+  PreLnEncoder pre_ln_encoder_{nullptr};  // instead of encoder_ with config.pre_ln
 
   torch::Tensor per_timestep(const torch::Tensor& table, const torch::Tensor& timesteps,
                              const torch::Device& device) const;

@@ -38,6 +38,7 @@ nlohmann::json DenoiserConfig::to_json() const {
   if (skip_smooth_frames > 0) j["skip_smooth_frames"] = skip_smooth_frames;
   if (skip_root_data_std > 0) j["skip_root_data_std"] = skip_root_data_std;
   if (time_film) j["time_film"] = true;
+  if (pre_ln) j["pre_ln"] = true;
   if (learned_filter_taps > 0) j["learned_filter_taps"] = learned_filter_taps;
   if (learned_filter_data_std > 0) j["learned_filter_data_std"] = learned_filter_data_std;
   if (learned_filter_time_basis) j["learned_filter_time_basis"] = true;
@@ -85,6 +86,9 @@ DenoiserConfig DenoiserConfig::from_json(const nlohmann::json& j, const std::str
     else if (key == "time_film") {
       check_input(v.is_boolean(), where, "\"time_film\" must be true or false, got " + v.dump());
       c.time_film = v.get<bool>();
+    } else if (key == "pre_ln") {
+      check_input(v.is_boolean(), where, "\"pre_ln\" must be true or false, got " + v.dump());
+      c.pre_ln = v.get<bool>();
     } else if (key == "learned_filter_taps")
       c.learned_filter_taps = read_int(v, where, key);
     else if (key == "learned_filter_data_std")

@@ -36,9 +36,9 @@ json model_card(const MotionModel& model) {
   const json net =
       c.to_json();  // the skips, time_film, the learned filter and the correction net, written only when on
   for (const char* skip :
-       {"input_skip", "skip_data_std", "skip_smooth_frames", "skip_root_data_std", "time_film", "learned_filter_taps",
-        "learned_filter_data_std", "learned_filter_time_basis", "correction_net_width", "correction_net_frames",
-        "correction_net_data_std", "correction_net_max_t"})
+       {"input_skip", "skip_data_std", "skip_smooth_frames", "skip_root_data_std", "time_film", "pre_ln",
+        "learned_filter_taps", "learned_filter_data_std", "learned_filter_time_basis", "correction_net_width",
+        "correction_net_frames", "correction_net_data_std", "correction_net_max_t"})
     if (net.contains(skip)) card["denoiser"][skip] = net[skip];
   card["parameters"] = {{"denoiser", parameter_count(*model.denoiser)},
                         {"text_encoder", model.text_module ? parameter_count(*model.text_module) : 0}};
@@ -109,6 +109,7 @@ std::string model_card_text(const json& card) {
     }
   }
   if (d.value("time_film", false)) arch += ", noise level on every frame (time_film)";
+  if (d.value("pre_ln", false)) arch += ", pre-LN stack (pre_ln)";
   if (d.value("learned_filter_taps", 0) > 0)
     arch += ", learned filter of " + std::to_string(d["learned_filter_taps"].get<int>()) + " frames on x_t";
   if (d.value("learned_filter_data_std", 0.0) > 0) {

@@ -280,6 +280,9 @@ std::string resume_conflict(const RunConfig& stored, const RunConfig& resumed) {
       if (!b.contains(key) || b.at(key) != v)
         return what + " \"" + key + "\" differs: the run has " + v.dump() + ", this command asks for " +
                (b.contains(key) ? b.at(key).dump() : std::string("none"));
+    for (const auto& [key, v] : b.items())  // a key the stored run does not have at all
+      if (!a.contains(key))
+        return what + " \"" + key + "\" differs: the run has none, this command asks for " + v.dump();
     return what + " differs";
   };
   nlohmann::json a = stored.train.to_json(), b = resumed.train.to_json();

@@ -693,5 +693,52 @@ TEST(Denoiser, SkipDataStdIsCheckedAndWrittenOnlyWhenOn) {
   EXPECT_THROW(DenoiserConfig::from_json(bad), Error);
 }
 
+// pre_ln: with every layer's output projections at zero the stack is its residual stream alone, so
+// a frame's x0_hat is W_out (W_in x_t + position) + b: affine in that frame's own x_t, blind to the
+// other frames, the text, the noise level and the past. A final norm (or post-LN) would break both.
+TEST(Denoiser, PreLnStackCarriesXtToTheOutputThroughItsResidualStream) {
+  torch::NoGradGuard no_grad;
+  DenoiserConfig c = small_config();
+  c.pre_ln = true;
+  torch::manual_seed(3);
+  Denoiser m(c);
+  m->to(test_device());
+  m->eval();
+  auto params = m->named_parameters(true);
+  EXPECT_FALSE(params.contains("encoder.layers.0.linear1.weight"));
+  for (int layer = 0; layer < c.num_layers; ++layer)
+    for (const char* name : {"self_attn.out_proj.weight", "self_attn.out_proj.bias", "linear2.weight", "linear2.bias"})
+      params["pre_ln_encoder.layers." + std::to_string(layer) + "." + name].zero_();
+  const torch::Tensor x = randn({2, 9, kD}), dx = randn({2, 9, kD});
+  const torch::Tensor out = m->forward(x, steps({10, 700}), randn({2, kText}), randn({2, kPast, kD}));
+  const torch::Tensor moved = m->forward(x + dx, steps({900, 3}), randn({2, kText}), randn({2, kPast, kD}));
+  const torch::Tensor map = params["output_proj.weight"].matmul(params["input_proj.weight"]);  // [D, D]
+  EXPECT_LT(max_abs(moved - out - dx.matmul(map.t())), kSame);
+  // With its layers on, the frames see each other and the conditions again, and padding still not.
+  for (auto& p : params) p.value().normal_(0.0, 0.2);
+  const torch::Tensor x2 = x.clone();
+  x2.select(1, 8).add_(1.0);
+  const torch::Tensor t = steps({10, 700}), text = randn({2, kText}), past = randn({2, kPast, kD});
+  EXPECT_GT(max_abs(m->forward(x2, t, text, past).slice(1, 0, 8) - m->forward(x, t, text, past).slice(1, 0, 8)), 1e-4);
+  const torch::Tensor mask =
+      torch::cat({torch::ones({2, 9}), torch::zeros({2, 4})}, 1).to(torch::kBool).to(test_device());
+  const torch::Tensor nan_padded =
+      torch::cat({x, torch::full({2, 4, kD}, std::numeric_limits<float>::quiet_NaN()).to(test_device())}, 1);
+  EXPECT_LT(max_abs(m->forward(nan_padded, t, text, past, {}, mask).slice(1, 0, 9) - m->forward(x, t, text, past)),
+            kSame);
+}
+
+TEST(Denoiser, PreLnIsOffByDefaultAndWrittenOnlyWhenOn) {
+  DenoiserConfig c = small_config();
+  EXPECT_FALSE(c.pre_ln);
+  EXPECT_FALSE(c.to_json().contains("pre_ln"));
+  c.pre_ln = true;
+  EXPECT_EQ(c.to_json()["pre_ln"], true);
+  EXPECT_TRUE(DenoiserConfig::from_json(c.to_json()).pre_ln);
+  nlohmann::json bad = c.to_json();
+  bad["pre_ln"] = 1;
+  EXPECT_THROW(DenoiserConfig::from_json(bad), Error);
+}
+
 }  // namespace
 }  // namespace pcmdm

@@ -85,6 +85,10 @@ TEST(TrainConfig, ASectionOverridesOnlyTheKeysItNames) {
   film.denoiser.time_film = true;
   EXPECT_EQ(resume_conflict(stored, film), "");
   EXPECT_NE(resume_conflict(film, stored).find("time_film"), std::string::npos);  // not off again
+  RunConfig pre_ln = stored;  // pre-LN is another layout: neither way
+  pre_ln.denoiser.pre_ln = true;
+  EXPECT_NE(resume_conflict(stored, pre_ln).find("pre_ln"), std::string::npos);
+  EXPECT_NE(resume_conflict(pre_ln, stored).find("pre_ln"), std::string::npos);
   RunConfig faster = stored;  // the moving average's decay may change, not whether there is one
   faster.train.ema_decay = 0.99;
   EXPECT_EQ(resume_conflict(stored, faster), "");

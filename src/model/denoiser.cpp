@@ -1,4 +1,4 @@
-// The PCMDM / MDM denoiser (paper Sec. 4.3, Fig. 2): a post-LN transformer encoder over
+// The PCMDM / MDM denoiser (paper Sec. 4.3, Fig. 2): a post-LN (or with pre_ln pre-LN) transformer encoder over
 //   slot 0: z_t = MLP(sin(t)) + W_text c         (MDM's TimestepEmbedder + text projection)
 //   slots 1..h: W_past X^h_i, slot h+1: separator (the Past Encoder; absent when h = 0)
 //   slots h+2..: W_in x_t^j                      (frames, always from slot h+2)
@@ -95,11 +95,10 @@ DenoiserImpl::DenoiserImpl(const DenoiserConfig& config) : config_(config) {
                                                                       config_.correction_net_frames, d));
   positions_ = register_buffer("positions", sinusoidal(torch::arange(config_.num_slots(), torch::kFloat32), d));
   dropout_ = register_module("dropout", nn::Dropout(config_.dropout));
-  if (config_.pre_ln)
+  if (config_.pre_ln) {
     pre_ln_encoder_ = register_module(
         "pre_ln_encoder", PreLnEncoder(d, config_.num_heads, config_.ff_dim, config_.dropout, config_.num_layers));
-  // Post-LN (MDM's and the authors' layer; LibTorch's C++ layer has no norm_first option).
-  else {
+  } else {  // post-LN: MDM's and the authors' layer (LibTorch's C++ layer has no norm_first option)
     const nn::TransformerEncoderLayer layer(nn::TransformerEncoderLayerOptions(d, config_.num_heads)
                                                 .dim_feedforward(config_.ff_dim)
                                                 .dropout(config_.dropout)

@@ -17,7 +17,6 @@ usage: scripts/raw-weights.py CHECKPOINT MODEL_DIR OUT_DIR
 """
 import json
 import os
-import shutil
 import struct
 import sys
 import zlib
@@ -54,9 +53,14 @@ def read_safetensors(path):
 
 def write_atomically(path, data):
     tmp = path + ".tmp"
-    with open(tmp, "wb") as f:
-        f.write(data)
-    os.replace(tmp, path)
+    try:
+        with open(tmp, "wb") as f:
+            f.write(data)
+        os.replace(tmp, path)
+    except OSError as e:
+        if os.path.exists(tmp):
+            os.remove(tmp)
+        fail(f"cannot write {path}: {e.strerror}")
 
 
 def main():
@@ -81,10 +85,16 @@ def main():
     encoded = json.dumps(header, separators=(",", ":")).encode()
     encoded += b" " * (-len(encoded) % 8)
 
-    os.makedirs(out_dir, exist_ok=True)
+    try:
+        os.makedirs(out_dir, exist_ok=True)
+    except OSError as e:
+        fail(f"cannot create {out_dir}: {e.strerror}")
     write_atomically(os.path.join(out_dir, "model.safetensors"), struct.pack("<Q", len(encoded)) + encoded + body)
-    shutil.copyfile(os.path.join(model_dir, "model.json"), os.path.join(out_dir, "model.json.tmp"))
-    os.replace(os.path.join(out_dir, "model.json.tmp"), os.path.join(out_dir, "model.json"))
+    try:
+        card = open(os.path.join(model_dir, "model.json"), "rb").read()
+    except OSError as e:
+        fail(f"cannot read {os.path.join(model_dir, 'model.json')}: {e.strerror}")
+    write_atomically(os.path.join(out_dir, "model.json"), card)
     print(f"wrote {out_dir}: {len(model)} tensors, the live weights of {checkpoint}")
 
 

@@ -7,6 +7,11 @@ a bow drops and comes back; a held lean drops and stays. The joints "Head" and "
 name in segments.json's joint_names (Bandai's skeleton). Plain Python: no numpy on the project's
 machines.
 
+After the outputs, one summary line per prompt over all of them (docs/TRAINING.md, "Session 24"):
+how many of its segments bend (the head comes 0.07 m or more below its height at the stream's
+first frame, where the body stands) and how many of those are back up at the segment's end
+(within 0.05 m of that height): a bow bends and comes back up, a held lean bends only.
+
 usage: scripts/head-drop.py OUT [OUT...]
 """
 import ast
@@ -31,6 +36,8 @@ def load_npy(path):
     return frames, joints, values
 
 
+BEND_M, BACK_UP_M = 0.07, 0.05
+summary = {}
 for out in sys.argv[1:] or sys.exit(__doc__):
     frames, joints, v = load_npy(out + "/joints.npy")
     if not os.path.isfile(out + "/segments.json"):
@@ -43,9 +50,19 @@ for out in sys.argv[1:] or sys.exit(__doc__):
     segments = meta["segments"]
     height = [v[(t * joints + HEAD) * 3 + 1] - v[(t * joints + HIPS) * 3 + 1] for t in range(frames)]
     print(out)
+    standing = height[0]
     for s in segments:
         first, n = s["first_frame"], s["n_frames"]
         part = height[first:first + n]
         low = min(range(n), key=lambda t: part[t])
         print(f"  {s['text']:24s} head above hips: first {part[0]:.2f} m, lowest {part[low]:.2f} "
               f"(frame {low}), last {part[-1]:.2f}")
+        bends = part[low] <= standing - BEND_M
+        back_up = bends and part[-1] >= standing - BACK_UP_M
+        tally = summary.setdefault(s["text"], [0, 0, 0])
+        tally[0] += 1
+        tally[1] += bends
+        tally[2] += back_up
+
+for text, (n, bends, back_up) in summary.items():
+    print(f"{text}: bends in {bends} of {n}, of those back up by the segment's end: {back_up}")
